@@ -11,4 +11,6 @@ add_library(waterbed_ui STATIC
 )
 set_target_properties(waterbed_ui PROPERTIES AUTOMOC ON)
 target_include_directories(waterbed_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(waterbed_ui PUBLIC waterbed_core Qt6::Widgets Qt6::Charts Qt6::Svg)
+# waterbed_appcore (app/) is the Qt Core I/O layer: project files and coefficient export.
+target_link_libraries(waterbed_ui PUBLIC waterbed_core waterbed_sim waterbed_appcore Qt6::Widgets
+                      Qt6::Charts Qt6::Svg)

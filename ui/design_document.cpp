@@ -1,6 +1,7 @@
 #include "ui/design_document.h"
 
 #include <QTimer>
+#include <algorithm>
 #include <exception>
 
 #include "core/design.h"
@@ -10,13 +11,23 @@
 namespace waterbed::ui {
 
 DesignDocument::DesignDocument(Project project, QObject* parent)
-    : QObject(parent), m_project(std::move(project)) {
-    m_validated.emplace(m_project, buildProject(m_project));
+    : DesignDocument(std::move(project), std::nullopt, parent) {}
+
+DesignDocument::DesignDocument(Project project, std::optional<sim::Scenario> scenario,
+                               QObject* parent)
+    : QObject(parent) {
+    m_state.project = std::move(project);
+    std::sort(m_state.project.design.bandsHz.begin(), m_state.project.design.bandsHz.end());
+    if (scenario) {
+        sim::validateScenario(*scenario, m_state.project.design.fs);
+    }
+    m_state.scenario = std::move(scenario);
+    m_validated.emplace(m_state.project, buildProject(m_state.project));
     recompute();
 }
 
 std::optional<double> DesignDocument::notchWidthHz() const {
-    const DesignSpec& d = m_project.design;
+    const DesignSpec& d = m_state.project.design;
     if (d.bandsHz.empty()) {
         return std::nullopt;
     }
@@ -34,7 +45,7 @@ bool DesignDocument::setAlpha(double alpha) {
 }
 
 bool DesignDocument::setNotchWidthHz(double widthHz) {
-    const DesignSpec& d = m_project.design;
+    const DesignSpec& d = m_state.project.design;
     if (d.bandsHz.empty()) {
         emit error(tr("The notch width needs at least one band."));
         return false;
@@ -65,21 +76,35 @@ bool DesignDocument::setMethod(Method method) {
     return edit(tr("Set method"), kNoMerge, [&](Project& p) { p.design.method = method; });
 }
 
+bool DesignDocument::setK0(double k0) {
+    return edit(tr("Set k"), kK0, [&](Project& p) { p.design.k0 = k0; });
+}
+
+bool DesignDocument::setEta(std::optional<double> eta) {
+    return edit(eta ? tr("Set eta") : tr("Switch eta off"), kEta,
+                [&](Project& p) { p.design.eta = eta; });
+}
+
 bool DesignDocument::setBandFrequency(int index, double hz) {
-    if (index < 0 || index >= static_cast<int>(m_project.design.bandsHz.size())) {
+    if (index < 0 || index >= static_cast<int>(project().design.bandsHz.size())) {
         emit error(tr("There is no band %1.").arg(index + 1));
         return false;
     }
-    return edit(tr("Set band %1 frequency").arg(index + 1), kBandFrequency + index,
-                [&](Project& p) { p.design.bandsHz[static_cast<std::size_t>(index)] = hz; });
+    return edit(tr("Set band frequency"), kBandFrequency, [&](Project& p) {
+        p.design.bandsHz[static_cast<std::size_t>(index)] = hz;
+        std::sort(p.design.bandsHz.begin(), p.design.bandsHz.end());
+    });
 }
 
 bool DesignDocument::addBand(double hz) {
-    return edit(tr("Add band"), kNoMerge, [&](Project& p) { p.design.bandsHz.push_back(hz); });
+    return edit(tr("Add band"), kNoMerge, [&](Project& p) {
+        std::vector<double>& b = p.design.bandsHz;
+        b.insert(std::upper_bound(b.begin(), b.end(), hz), hz);
+    });
 }
 
 bool DesignDocument::removeBand(int index) {
-    if (index < 0 || index >= static_cast<int>(m_project.design.bandsHz.size())) {
+    if (index < 0 || index >= static_cast<int>(project().design.bandsHz.size())) {
         emit error(tr("There is no band %1.").arg(index + 1));
         return false;
     }
@@ -87,8 +112,77 @@ bool DesignDocument::removeBand(int index) {
                 [&](Project& p) { p.design.bandsHz.erase(p.design.bandsHz.begin() + index); });
 }
 
+bool DesignDocument::setBands(std::vector<double> hz, const QString& label) {
+    std::sort(hz.begin(), hz.end());
+    return edit(label, kNoMerge, [&](Project& p) { p.design.bandsHz = hz; });
+}
+
+int DesignDocument::indexOfBand(double hz) const {
+    const std::vector<double>& b = project().design.bandsHz;
+    const auto it = std::find(b.begin(), b.end(), hz);
+    return it == b.end() ? -1 : static_cast<int>(it - b.begin());
+}
+
+bool DesignDocument::setFixedZero(int index, const FixedZero& zero) {
+    if (index < 0 || index >= static_cast<int>(project().design.fixedZeros.size())) {
+        emit error(tr("There is no fixed zero %1.").arg(index + 1));
+        return false;
+    }
+    return edit(tr("Move fixed zero %1").arg(index + 1), kFixedZero + index,
+                [&](Project& p) { p.design.fixedZeros[static_cast<std::size_t>(index)] = zero; });
+}
+
+bool DesignDocument::addFixedZero(const FixedZero& zero) {
+    return edit(tr("Add fixed zero"), kNoMerge,
+                [&](Project& p) { p.design.fixedZeros.push_back(zero); });
+}
+
+bool DesignDocument::removeFixedZero(int index) {
+    if (index < 0 || index >= static_cast<int>(project().design.fixedZeros.size())) {
+        emit error(tr("There is no fixed zero %1.").arg(index + 1));
+        return false;
+    }
+    return edit(tr("Remove fixed zero %1").arg(index + 1), kNoMerge, [&](Project& p) {
+        p.design.fixedZeros.erase(p.design.fixedZeros.begin() + index);
+    });
+}
+
 bool DesignDocument::loadProject(const Project& project, const QString& label) {
-    return edit(label, kNoMerge, [&](Project& p) { p = project; });
+    return edit(label, kNoMerge, [&](Project& p) {
+        p = project;
+        std::sort(p.design.bandsHz.begin(), p.design.bandsHz.end());
+    });
+}
+
+bool DesignDocument::setScenario(std::optional<sim::Scenario> scenario, const QString& label) {
+    if (scenario) {
+        try {
+            sim::validateScenario(*scenario, project().design.fs);
+        } catch (const std::exception& e) {
+            emit error(QString::fromStdString(e.what()));
+            return false;
+        }
+    }
+    return editState(label, kScenario, [&](DocumentState& s) { s.scenario = std::move(scenario); });
+}
+
+void DesignDocument::reset(DocumentState state) {
+    std::sort(state.project.design.bandsHz.begin(), state.project.design.bandsHz.end());
+    BuiltProject built = buildProject(state.project);  // throws before anything changes
+    if (state.scenario) {
+        sim::validateScenario(*state.scenario, state.project.design.fs);
+    }
+    m_undo.clear();
+    m_validated.emplace(state.project, std::move(built));
+    const bool scenarioDiffers = !(state.scenario == m_state.scenario);
+    m_state = std::move(state);
+    m_undo.setClean();
+    scheduleRecompute();
+    recomputeNow();
+    if (scenarioDiffers) {
+        emit scenarioChanged();
+    }
+    emit wasReset();
 }
 
 void DesignDocument::beginGesture() {
@@ -99,27 +193,44 @@ void DesignDocument::endGesture() {
     m_gesture = 0;
 }
 
-void DesignDocument::applyProject(const Project& project) {
-    m_project = project;
-    scheduleRecompute();
+void DesignDocument::applyState(const DocumentState& state) {
+    const bool projectDiffers = !(state.project == m_state.project);
+    const bool scenarioDiffers = !(state.scenario == m_state.scenario);
+    m_state = state;
+    if (projectDiffers) {
+        scheduleRecompute();
+    }
+    if (scenarioDiffers) {
+        emit scenarioChanged();
+    }
 }
 
 bool DesignDocument::edit(const QString& text, int mergeId,
                           const std::function<void(Project&)>& change) {
-    Project next = m_project;
+    return editState(text, mergeId, [&](DocumentState& s) { change(s.project); });
+}
+
+bool DesignDocument::editState(const QString& text, int mergeId,
+                               const std::function<void(DocumentState&)>& change) {
+    DocumentState next = m_state;
     change(next);
-    if (next == m_project) {
+    if (next == m_state) {
         return true;
     }
-    try {
-        // Validate by building: the core is the only judge of what is valid.
-        BuiltProject built = buildProject(next);
-        m_validated.emplace(next, std::move(built));
-    } catch (const std::exception& e) {
-        emit error(QString::fromStdString(e.what()));
-        return false;
+    if (!(next.project == m_state.project)) {
+        try {
+            // Validate by building: the core is the only judge of what is valid.
+            BuiltProject built = buildProject(next.project);
+            if (next.scenario) {
+                sim::validateScenario(*next.scenario, next.project.design.fs);
+            }
+            m_validated.emplace(next.project, std::move(built));
+        } catch (const std::exception& e) {
+            emit error(QString::fromStdString(e.what()));
+            return false;
+        }
     }
-    m_undo.push(new EditCommand(this, text, m_project, std::move(next), mergeId, m_gesture));
+    m_undo.push(new EditCommand(this, text, m_state, std::move(next), mergeId, m_gesture));
     return true;
 }
 
@@ -133,12 +244,12 @@ void DesignDocument::scheduleRecompute() {
 
 void DesignDocument::recompute() {
     m_pending = false;
-    if (m_validated && m_validated->first == m_project) {
+    if (m_validated && m_validated->first == m_state.project) {
         m_built = std::move(m_validated->second);
         m_validated.reset();
     } else {
         // Undo/redo: every state on the stack was validated when it was pushed.
-        m_built = buildProject(m_project);
+        m_built = buildProject(m_state.project);
     }
     const LoopModel& loop = m_built->loop;
     computeResponses(loop, frequencyGrid(loop), m_responses);

@@ -14,8 +14,17 @@
 
 #include "core/analysis.h"
 #include "core/project.h"
+#include "core/sim/scenario.h"
 
 namespace waterbed::ui {
+
+/// Everything a project file holds and an undo step restores: the design project and the
+/// simulation scenario of the simulation tab (nullopt: the engine's defaults).
+struct DocumentState {
+    Project project;
+    std::optional<sim::Scenario> scenario;
+    friend bool operator==(const DocumentState&, const DocumentState&) = default;
+};
 
 class DesignDocument : public QObject {
     Q_OBJECT
@@ -23,8 +32,13 @@ public:
     /// Builds `project` at once, so every getter is valid after construction.
     /// @throws InputError if the project is invalid.
     explicit DesignDocument(Project project, QObject* parent = nullptr);
+    /// @throws InputError if the project or the scenario is invalid.
+    DesignDocument(Project project, std::optional<sim::Scenario> scenario,
+                   QObject* parent = nullptr);
 
-    const Project& project() const { return m_project; }
+    const Project& project() const { return m_state.project; }
+    const std::optional<sim::Scenario>& scenario() const { return m_state.scenario; }
+    const DocumentState& state() const { return m_state; }
     /// The results below describe project() once changed() was emitted (or after
     /// recomputeNow()); between an edit and the next event-loop turn they are the previous ones.
     const BuiltProject& built() const { return *m_built; }
@@ -52,11 +66,34 @@ public:
     bool setGain(double g);
     bool setDelay(int m);
     bool setMethod(Method method);
+    /// K = k of the m = 0 design (Y eq. 11).
+    bool setK0(double k0);
+    /// Cascaded IIR enhancement eta (Y eq. 17); nullopt switches it off.
+    bool setEta(std::optional<double> eta);
+    /// Bands are kept sorted by frequency: after setBandFrequency or addBand the band may have
+    /// moved; indexOfBand() finds it again. All band-frequency edits of one gesture (one drag)
+    /// merge into one undo step.
     bool setBandFrequency(int index, double hz);
     bool addBand(double hz);
     bool removeBand(int index);
-    /// Replaces the whole project (presets); one undo step.
+    /// Replaces all bands at once (e.g. "use identified frequencies"); one undo step.
+    bool setBands(std::vector<double> hz, const QString& label);
+    /// Index of the band at exactly `hz`, or -1.
+    int indexOfBand(double hz) const;
+    /// Fixed zeros B0 (Y eq. 15). Edits of one zero in one gesture merge into one undo step.
+    bool setFixedZero(int index, const FixedZero& zero);
+    bool addFixedZero(const FixedZero& zero);
+    bool removeFixedZero(int index);
+    /// Replaces the whole project (presets); one undo step. The scenario is kept.
     bool loadProject(const Project& project, const QString& label);
+    /// The simulation tab's scenario; validated against the project's sample rate. One undo step
+    /// per call (consecutive edits within a gesture merge).
+    bool setScenario(std::optional<sim::Scenario> scenario, const QString& label);
+
+    /// Replaces the whole state without an undo step and clears the undo stack (File > Open,
+    /// New, crash recovery). @throws InputError naming the field if the state is invalid; the
+    /// document is then unchanged.
+    void reset(DocumentState state);
 
     /// Between beginGesture() and endGesture() (a slider sweep, a mouse drag) consecutive edits
     /// of the same quantity merge into one undo step.
@@ -68,16 +105,22 @@ signals:
     void changed();
     /// An edit was refused; `message` is the core's, naming the field and the allowed range.
     void error(const QString& message);
+    /// The scenario changed (edit, undo, redo, reset). The design results are unaffected.
+    void scenarioChanged();
+    /// reset() replaced the whole state (a file was opened, New, recovery).
+    void wasReset();
 
 private:
     friend class EditCommand;
     /// Called by the undo commands.
-    void applyProject(const Project& project);
+    void applyState(const DocumentState& state);
     bool edit(const QString& text, int mergeId, const std::function<void(Project&)>& change);
+    bool editState(const QString& text, int mergeId,
+                   const std::function<void(DocumentState&)>& change);
     void scheduleRecompute();
     void recompute();
 
-    Project m_project;
+    DocumentState m_state;
     QUndoStack m_undo;
     // The last validated project and its build, so that an accepted edit is built only once.
     std::optional<std::pair<Project, BuiltProject>> m_validated;

@@ -4,8 +4,8 @@
 
 namespace waterbed::ui {
 
-EditCommand::EditCommand(DesignDocument* doc, const QString& text, Project before, Project after,
-                         int mergeId, quint64 gesture)
+EditCommand::EditCommand(DesignDocument* doc, const QString& text, DocumentState before,
+                         DocumentState after, int mergeId, quint64 gesture)
     : QUndoCommand(text),
       m_doc(doc),
       m_before(std::move(before)),
@@ -14,11 +14,11 @@ EditCommand::EditCommand(DesignDocument* doc, const QString& text, Project befor
       m_gesture(gesture) {}
 
 void EditCommand::undo() {
-    m_doc->applyProject(m_before);
+    m_doc->applyState(m_before);
 }
 
 void EditCommand::redo() {
-    m_doc->applyProject(m_after);
+    m_doc->applyState(m_after);
 }
 
 bool EditCommand::mergeWith(const QUndoCommand* other) {

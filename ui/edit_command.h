@@ -1,30 +1,33 @@
 #pragma once
 /// @file
-/// The undo command of every DesignDocument edit: the project before and after. Commands with the
+/// The undo command of every DesignDocument edit: the state before and after. Commands with the
 /// same merge id created in the same gesture (one slider sweep, one drag) merge into one step.
 
 #include <QUndoCommand>
 
-#include "core/project.h"
+#include "ui/design_document.h"
 
 namespace waterbed::ui {
 
-class DesignDocument;
-
-/// Merge ids: one per quantity; band frequencies get kBandFrequency + band index.
+/// Merge ids: one per quantity; fixed zeros get kFixedZero + index. Band frequencies share one
+/// id because a dragged band may change its index when the bands are re-sorted.
 enum MergeId : int {
     kNoMerge = -1,
     kAlpha = 1,
     kBeta = 2,
     kGain = 3,
     kDelay = 4,
+    kK0 = 5,
+    kEta = 6,
+    kScenario = 7,
     kBandFrequency = 1000,
+    kFixedZero = 2000,
 };
 
 class EditCommand : public QUndoCommand {
 public:
     /// `gesture` 0 means "not part of a gesture": the command never merges.
-    EditCommand(DesignDocument* doc, const QString& text, Project before, Project after,
+    EditCommand(DesignDocument* doc, const QString& text, DocumentState before, DocumentState after,
                 int mergeId, quint64 gesture);
 
     void undo() override;
@@ -34,7 +37,7 @@ public:
 
 private:
     DesignDocument* m_doc;
-    Project m_before, m_after;
+    DocumentState m_before, m_after;
     int m_mergeId;
     quint64 m_gesture;
 };

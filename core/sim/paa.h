@@ -75,6 +75,7 @@ struct PaaSettings {
     /// Optional band-pass prefilter in the noise-reduction block (O sec. 3 remark); 0 = off.
     double prefilterLoHz = 0.0;
     double prefilterHiHz = 0.0;
+    friend bool operator==(const PaaSettings&, const PaaSettings&) = default;
 };
 
 /// Running state of one adaptation (the description is PaaSettings + alpha + fs).

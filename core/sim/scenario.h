@@ -17,6 +17,7 @@ struct FrequencyEvent {
     double atSeconds = 0.0;
     double durationSeconds = 0.0;
     double hz = 0.0;
+    friend bool operator==(const FrequencyEvent&, const FrequencyEvent&) = default;
 };
 
 /// One sinusoidal disturbance component C sin(phi(t)), phi' = 2 pi f(t) (O eq. 8).
@@ -28,6 +29,7 @@ struct Tone {
         0.0;  ///< present from onSeconds (0: already present during the pre-roll) ...
     double offSeconds = -1.0;            ///< ... until offSeconds (< 0: never off)
     std::vector<FrequencyEvent> events;  ///< sorted by time, chirps may not overlap
+    friend bool operator==(const Tone&, const Tone&) = default;
 };
 
 enum class Injection {
@@ -49,6 +51,7 @@ struct Scenario {
     double prerollSeconds = 0.5;
     std::uint64_t seed = 1;
     PaaSettings paa;  ///< guessHz empty: the project's design bands
+    friend bool operator==(const Scenario&, const Scenario&) = default;
 };
 
 /// Sample count of the scenario at rate fs.
