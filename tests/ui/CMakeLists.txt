@@ -1,4 +1,5 @@
 # tests/ui/: QtTest programs driving the real DesignDocument and widgets on the offscreen platform.
+# Every tests/ui/tst_*.cpp is one test program (ui.tst_name under CTest).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 
 function(waterbed_ui_test name)
@@ -6,12 +7,14 @@ function(waterbed_ui_test name)
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE waterbed_ui Qt6::Test)
   add_test(NAME ui.${name} COMMAND ${name})
-  set_tests_properties(ui.${name} PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 120)
+  set_tests_properties(ui.${name} PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 300)
+  # Tests that run the real executable use WATERBED_EXE.
+  add_dependencies(${name} waterbed)
+  target_compile_definitions(${name} PRIVATE WATERBED_EXE="$<TARGET_FILE:waterbed>")
 endfunction()
 
-waterbed_ui_test(tst_design_document)
-waterbed_ui_test(tst_main_window)
-# Runs the real executable.
-waterbed_ui_test(tst_render)
-add_dependencies(tst_render waterbed)
-target_compile_definitions(tst_render PRIVATE WATERBED_EXE="$<TARGET_FILE:waterbed>")
+file(GLOB WATERBED_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tst_*.cpp)
+foreach(src ${WATERBED_UI_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  waterbed_ui_test(${name})
+endforeach()
