@@ -1,0 +1,300 @@
+#include "ui/export_dialog.h"
+
+#include <QClipboard>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFontDatabase>
+#include <QFormLayout>
+#include <QGuiApplication>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPalette>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QScrollBar>
+#include <QVBoxLayout>
+#include <exception>
+#include <optional>
+
+#include "ui/design_document.h"
+
+namespace waterbed::ui {
+
+using app::ExportFormat;
+
+std::vector<ExportFormat> ExportDialog::formats() {
+    return {ExportFormat::Json, ExportFormat::Csv, ExportFormat::Matlab, ExportFormat::Python,
+            ExportFormat::C};
+}
+
+// The switches have no default, so -Wswitch (-Werror) flags a format added to app/export.h and
+// missing here; tst_export_dialog checks that formats() covers every name parseExportFormat knows.
+QString ExportDialog::extension(ExportFormat format) {
+    switch (format) {
+        case ExportFormat::Json:
+            return QStringLiteral("json");
+        case ExportFormat::Csv:
+            return QStringLiteral("csv");
+        case ExportFormat::Matlab:
+            return QStringLiteral("m");
+        case ExportFormat::Python:
+            return QStringLiteral("py");
+        case ExportFormat::C:
+            return QStringLiteral("h");
+    }
+    return QStringLiteral("txt");
+}
+
+QString ExportDialog::title(ExportFormat format) {
+    QString name;
+    switch (format) {
+        case ExportFormat::Json:
+            name = tr("JSON");
+            break;
+        case ExportFormat::Csv:
+            name = tr("CSV");
+            break;
+        case ExportFormat::Matlab:
+            name = tr("Octave / MATLAB script");
+            break;
+        case ExportFormat::Python:
+            name = tr("Python (NumPy) module");
+            break;
+        case ExportFormat::C:
+            name = tr("C99 header");
+            break;
+    }
+    return tr("%1 (.%2)").arg(name, extension(format));
+}
+
+ExportDialog::ExportDialog(DesignDocument* doc, QWidget* parent) : QDialog(parent), m_doc(doc) {
+    setWindowTitle(tr("Export coefficients — Waterbed"));
+    setObjectName(QStringLiteral("exportDialog"));
+
+    m_format = new QComboBox();
+    m_format->setObjectName(QStringLiteral("exportFormat"));
+    for (ExportFormat f : formats()) {
+        m_format->addItem(title(f), app::exportFormatName(f));
+    }
+    m_info = new QLabel();
+    m_info->setObjectName(QStringLiteral("exportInfo"));
+    m_info->setWordWrap(true);
+    m_info->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+    m_preview = new QPlainTextEdit();
+    m_preview->setObjectName(QStringLiteral("exportPreview"));
+    m_preview->setReadOnly(true);
+    m_preview->setLineWrapMode(QPlainTextEdit::NoWrap);
+    m_preview->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+    m_preview->setMinimumSize(640, 360);
+
+    m_status = new QLabel();
+    m_status->setObjectName(QStringLiteral("exportStatus"));
+    m_status->setWordWrap(true);
+    m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+    m_copy = new QPushButton(tr("&Copy to clipboard"));
+    m_copy->setObjectName(QStringLiteral("exportCopy"));
+    m_save = new QPushButton(tr("&Save…"));
+    m_save->setObjectName(QStringLiteral("exportSave"));
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
+    buttons->addButton(m_copy, QDialogButtonBox::ActionRole);
+    buttons->addButton(m_save, QDialogButtonBox::ActionRole);
+    // Enter must not close the dialog or press Copy by accident.
+    for (QAbstractButton* b : buttons->buttons()) {
+        if (auto* pb = qobject_cast<QPushButton*>(b)) {
+            pb->setAutoDefault(false);
+            pb->setDefault(false);
+        }
+    }
+
+    auto* form = new QFormLayout();
+    form->addRow(tr("&Format:"), m_format);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(form);
+    layout->addWidget(m_info);
+    layout->addWidget(m_preview, 1);
+    layout->addWidget(m_status);
+    layout->addWidget(buttons);
+
+    connect(m_format, &QComboBox::currentIndexChanged, this, &ExportDialog::refresh);
+    connect(m_copy, &QPushButton::clicked, this, &ExportDialog::copyToClipboard);
+    connect(m_save, &QPushButton::clicked, this, &ExportDialog::saveClicked);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    if (doc) {
+        connect(doc, &DesignDocument::changed, this, &ExportDialog::refresh);
+    }
+    refresh();
+}
+
+ExportFormat ExportDialog::format() const {
+    return formats().at(static_cast<std::size_t>(std::max(0, m_format->currentIndex())));
+}
+
+void ExportDialog::setFormat(ExportFormat format) {
+    const std::vector<ExportFormat> all = formats();
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        if (all[i] == format) {
+            m_format->setCurrentIndex(static_cast<int>(i));
+        }
+    }
+}
+
+QString ExportDialog::text() const {
+    return m_renderFailed ? QString() : m_preview->toPlainText();
+}
+
+QString ExportDialog::errorText() const {
+    return m_error;
+}
+
+void ExportDialog::showError(const QString& message) {
+    m_error = message;
+    m_status->setText(message);
+    QPalette pal = m_status->palette();
+    pal.setColor(QPalette::WindowText, QColor(0xd6, 0x27, 0x28));
+    m_status->setPalette(pal);
+}
+
+void ExportDialog::showStatus(const QString& message) {
+    m_status->setText(message);
+    m_status->setPalette(palette());
+}
+
+void ExportDialog::refresh() {
+    m_error.clear();
+    m_renderFailed = true;
+    showStatus(QString());
+    if (!m_doc) {
+        m_preview->clear();
+        showError(tr("No design to export."));
+        m_copy->setEnabled(false);
+        m_save->setEnabled(false);
+        return;
+    }
+    m_doc->recomputeNow();  // built() must describe project(), not the previous edit
+    const ExportFormat f = format();
+    try {
+        const BuiltProject& built = m_doc->built();
+        const app::ExportBundle bundle = app::makeExportBundle(m_doc->project().name, built.loop.q,
+                                                               built.inverse, m_doc->warnings());
+        const QByteArray bytes = app::renderExport(bundle, f);
+        // setPlainText resets the scroll position; keep it when only the numbers changed.
+        const int scroll = m_preview->verticalScrollBar()->value();
+        m_preview->setPlainText(QString::fromUtf8(bytes));
+        m_preview->verticalScrollBar()->setValue(scroll);
+        QStringList names;
+        for (const app::ExportFilter& filter : bundle.filters) {
+            names << tr("%1 (%n section(s))", nullptr, static_cast<int>(filter.sos.size()))
+                         .arg(QString::fromStdString(filter.id));
+        }
+        QString info = tr("Exports %1. Polynomials in z^-1, ascending powers; second-order "
+                          "sections [b0, b1, b2, a0, a1, a2].")
+                           .arg(names.join(QStringLiteral(", ")));
+        if (!bundle.warnings.empty()) {
+            QStringList w;
+            for (const std::string& s : bundle.warnings) {
+                w << QString::fromStdString(s);
+            }
+            info += QLatin1Char('\n') + tr("Warning: %1").arg(w.join(QStringLiteral("; ")));
+        }
+        m_info->setText(info);
+        m_renderFailed = false;
+        m_copy->setEnabled(true);
+        m_save->setEnabled(true);
+    } catch (const std::exception& e) {
+        m_preview->clear();
+        m_info->clear();
+        showError(tr("Cannot export as %1: %2").arg(app::exportFormatName(f), e.what()));
+        m_copy->setEnabled(false);
+        m_save->setEnabled(false);
+    }
+}
+
+bool ExportDialog::copyToClipboard() {
+    const QString t = text();
+    if (m_renderFailed || t.isEmpty()) {
+        if (m_error.isEmpty()) {
+            showError(tr("Nothing to copy."));
+        }
+        return false;
+    }
+    QClipboard* clipboard = QGuiApplication::clipboard();
+    if (!clipboard) {
+        showError(tr("No clipboard is available."));
+        return false;
+    }
+    clipboard->setText(t);
+    showStatus(tr("Copied %n line(s) to the clipboard.", nullptr,
+                  static_cast<int>(t.count(QLatin1Char('\n')))));
+    return true;
+}
+
+QString ExportDialog::suggestedFileName() const {
+    QString base;
+    QString dir;
+    if (!m_projectPath.isEmpty()) {
+        const QFileInfo fi(m_projectPath);
+        base = fi.completeBaseName();
+        dir = fi.absolutePath();
+    } else if (m_doc) {
+        base = QString::fromStdString(m_doc->project().name);
+    }
+    // Octave/MATLAB scripts and Python modules are run/imported by name: keep it an identifier.
+    base.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9_]+")), QStringLiteral("_"));
+    base = base.toLower();
+    if (base.isEmpty() || base.front().isDigit()) {
+        base.prepend(QStringLiteral("design_"));
+    }
+    if (dir.isEmpty()) {
+        dir = QDir::homePath();
+    }
+    return QDir(dir).filePath(base + QStringLiteral("_q.") + extension(format()));
+}
+
+void ExportDialog::saveClicked() {
+    const QString suggestion = suggestedFileName();
+    QString path;
+    if (m_savePathHandler) {
+        path = m_savePathHandler(suggestion);
+    } else {
+        const ExportFormat f = format();
+        path = QFileDialog::getSaveFileName(
+            this, tr("Export as %1").arg(title(f)), suggestion,
+            tr("%1 (*.%2);;All files (*)").arg(title(f), extension(f)));
+    }
+    if (path.isEmpty()) {
+        return;
+    }
+    if (QFileInfo(path).suffix().isEmpty()) {
+        path += QLatin1Char('.') + extension(format());
+    }
+    saveTo(path);
+}
+
+bool ExportDialog::saveTo(const QString& path) {
+    if (!m_doc) {
+        showError(tr("No design to export."));
+        return false;
+    }
+    m_doc->recomputeNow();
+    const ExportFormat f = format();
+    try {
+        const BuiltProject& built = m_doc->built();
+        const app::ExportBundle bundle = app::makeExportBundle(m_doc->project().name, built.loop.q,
+                                                               built.inverse, m_doc->warnings());
+        app::writeExport(bundle, f, path);
+    } catch (const std::exception& e) {
+        showError(tr("Cannot save %1: %2").arg(QDir::toNativeSeparators(path), e.what()));
+        return false;
+    }
+    m_error.clear();
+    showStatus(tr("Saved %1.").arg(QDir::toNativeSeparators(path)));
+    return true;
+}
+
+}  // namespace waterbed::ui
