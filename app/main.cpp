@@ -58,7 +58,9 @@ bool canShowWindow() {
 
 int main(int argc, char* argv[]) {
     using namespace waterbed::app;
-    const bool render = std::strcmp(commandName(argc, argv), "render") == 0;
+    // Commands that draw widgets: they run on a QApplication, offscreen unless told otherwise.
+    const char* name = commandName(argc, argv);
+    const bool render = std::strcmp(name, "render") == 0 || std::strcmp(name, "bench-ui") == 0;
     const bool gui = argc == 1 && canShowWindow();
     if (render && !qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) {
         qputenv("QT_QPA_PLATFORM", "offscreen");

@@ -2,6 +2,11 @@
 # z-plane editor, simulation tab, ...) over core/. Linked by the `waterbed` executable; nothing
 # below depends on it. Every ui/*.cpp is part of the library.
 file(GLOB WATERBED_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# For work in progress in a shared checkout: leave matching sources out of this build.
+set(WATERBED_UI_EXCLUDE "" CACHE STRING "Regex of ui/ sources to leave out (development only)")
+if(WATERBED_UI_EXCLUDE)
+  list(FILTER WATERBED_UI_SOURCES EXCLUDE REGEX "${WATERBED_UI_EXCLUDE}")
+endif()
 add_library(waterbed_ui STATIC ${WATERBED_UI_SOURCES})
 set_target_properties(waterbed_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(waterbed_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

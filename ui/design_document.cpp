@@ -1,7 +1,11 @@
 #include "ui/design_document.h"
 
+#include <QCoreApplication>
+#include <QEvent>
+#include <QMetaObject>
 #include <QTimer>
 #include <algorithm>
+#include <chrono>
 #include <exception>
 
 #include "core/design.h"
@@ -22,8 +26,26 @@ DesignDocument::DesignDocument(Project project, std::optional<sim::Scenario> sce
         sim::validateScenario(*scenario, m_state.project.design.fs);
     }
     m_state.scenario = std::move(scenario);
+    m_pool.setMaxThreadCount(1);
     m_validated.emplace(m_state.project, buildProject(m_state.project));
     recompute();
+}
+
+DesignDocument::~DesignDocument() {
+    // A running analysis holds no pointer into the document, but it posts its result to it.
+    m_pool.waitForDone();
+}
+
+void DesignDocument::waitForAnalysis() {
+    recomputeNow();
+    while (analysisPending()) {
+        m_pool.waitForDone();
+        // Deliver the worker's queued result (and start the next one if the design moved on).
+        QCoreApplication::sendPostedEvents(this, QEvent::MetaCall);
+        if (analysisPending() && !m_analysisRunning) {
+            startAnalysis();
+        }
+    }
 }
 
 std::optional<double> DesignDocument::notchWidthHz() const {
@@ -243,6 +265,7 @@ void DesignDocument::scheduleRecompute() {
 }
 
 void DesignDocument::recompute() {
+    const auto t0 = std::chrono::steady_clock::now();
     m_pending = false;
     if (m_validated && m_validated->first == m_state.project) {
         m_built = std::move(m_validated->second);
@@ -253,10 +276,53 @@ void DesignDocument::recompute() {
     }
     const LoopModel& loop = m_built->loop;
     computeResponses(loop, frequencyGrid(loop), m_responses);
-    m_metrics = designMetrics(loop.q);
-    m_analysis = analyzeLoop(loop);
     m_warnings = m_built->warnings;  // buildProject already includes the Q design's warnings
+    ++m_generation;
+    if (!m_async) {
+        m_metrics = designMetrics(loop.q);
+        m_analysis = analyzeLoop(loop);
+        m_analysisGeneration = m_generation;
+    }
+    m_lastRecomputeMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     emit changed();
+    if (!m_async) {
+        emit analysisChanged();
+    } else if (!m_analysisRunning) {
+        startAnalysis();
+    }  // else: finishAnalysis() starts the next run for the then current design
+}
+
+void DesignDocument::startAnalysis() {
+    m_analysisRunning = true;
+    const quint64 generation = m_generation;
+    // The worker gets its own copy of the loop: nothing is shared with the GUI thread.
+    m_pool.start([this, generation, loop = m_built->loop] {
+        Metrics metrics = designMetrics(loop.q);
+        LoopAnalysis analysis = analyzeLoop(loop);
+        QMetaObject::invokeMethod(
+            this,
+            [this, generation, metrics = std::move(metrics), analysis = std::move(analysis)] {
+                finishAnalysis(generation, metrics, analysis);
+            },
+            Qt::QueuedConnection);
+    });
+}
+
+void DesignDocument::finishAnalysis(quint64 generation, const Metrics& metrics,
+                                    const LoopAnalysis& analysis) {
+    m_analysisRunning = false;
+    if (generation != m_generation) {
+        // The design moved on while this ran: analyse the current one, drop this result.
+        if (!m_pending) {
+            startAnalysis();
+        }
+        return;
+    }
+    m_metrics = metrics;
+    m_analysis = analysis;
+    m_analysisGeneration = generation;
+    emit analysisChanged();
 }
 
 }  // namespace waterbed::ui

@@ -6,6 +6,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QThreadPool>
 #include <QUndoStack>
 #include <functional>
 #include <optional>
@@ -32,6 +33,7 @@ public:
     /// Builds `project` at once, so every getter is valid after construction.
     /// @throws InputError if the project is invalid.
     explicit DesignDocument(Project project, QObject* parent = nullptr);
+    ~DesignDocument() override;
     /// @throws InputError if the project or the scenario is invalid.
     DesignDocument(Project project, std::optional<sim::Scenario> scenario,
                    QObject* parent = nullptr);
@@ -43,8 +45,18 @@ public:
     /// recomputeNow()); between an edit and the next event-loop turn they are the previous ones.
     const BuiltProject& built() const { return *m_built; }
     const Responses& responses() const { return m_responses; }
+    /// Design metrics (Y Cor. 4 Bode integral, peak, stop bands) and loop analysis (Y eq. 6
+    /// stability, margins, robust margin). With asynchronous analysis (setAsyncAnalysis) they are
+    /// computed on a worker thread after changed() and may describe an earlier design until
+    /// analysisChanged(); analysisPending() tells, waitForAnalysis() blocks until they are current.
     const Metrics& metrics() const { return m_metrics; }
     const LoopAnalysis& analysis() const { return m_analysis; }
+    /// Off (the default): recompute() computes everything before changed(). On (the window):
+    /// changed() follows as soon as the responses are computed, so the plots redraw within a
+    /// frame, and the slower metrics/analysis follow on a worker thread (latest design wins).
+    void setAsyncAnalysis(bool on) { m_async = on; }
+    bool analysisPending() const { return m_analysisGeneration != m_generation; }
+    void waitForAnalysis();
     /// Warnings of the nominal inverse and of the Q design, in words.
     const std::vector<std::string>& warnings() const { return m_warnings; }
     /// -3 dB width (Hz) of the prototype notch at the first band for the current alpha
@@ -52,6 +64,9 @@ public:
     std::optional<double> notchWidthHz() const;
 
     QUndoStack* undoStack() { return &m_undo; }
+    /// Wall time of the last recompute (design build excluded: that runs when the edit is
+    /// validated), in milliseconds.
+    double lastRecomputeMs() const { return m_lastRecomputeMs; }
     /// True while an edit is waiting for the coalesced recompute.
     bool recomputePending() const { return m_pending; }
     /// Runs the pending recompute now (emits changed()); no-op when nothing is pending.
@@ -101,8 +116,11 @@ public:
     void endGesture();
 
 signals:
-    /// The computed results now describe project(). Emitted at most once per event-loop turn.
+    /// built() and responses() now describe project(). Emitted at most once per event-loop turn.
     void changed();
+    /// metrics() and analysis() now describe project() (in synchronous mode right after
+    /// changed()).
+    void analysisChanged();
     /// An edit was refused; `message` is the core's, naming the field and the allowed range.
     void error(const QString& message);
     /// The scenario changed (edit, undo, redo, reset). The design results are unaffected.
@@ -119,6 +137,8 @@ private:
                    const std::function<void(DocumentState&)>& change);
     void scheduleRecompute();
     void recompute();
+    void startAnalysis();
+    void finishAnalysis(quint64 generation, const Metrics& metrics, const LoopAnalysis& analysis);
 
     DocumentState m_state;
     QUndoStack m_undo;
@@ -130,6 +150,12 @@ private:
     LoopAnalysis m_analysis;
     std::vector<std::string> m_warnings;
     bool m_pending = false;
+    double m_lastRecomputeMs = 0;
+    bool m_async = false;
+    quint64 m_generation = 0;          // of the current responses
+    quint64 m_analysisGeneration = 0;  // of the current metrics/analysis
+    bool m_analysisRunning = false;
+    QThreadPool m_pool;  // one worker thread; destroyed (joined) before the members it uses
     quint64 m_gesture = 0;
     quint64 m_gestureCount = 0;
 };

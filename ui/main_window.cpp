@@ -73,7 +73,9 @@ MainWindow::MainWindow(DesignDocument* doc, QWidget* parent) : QMainWindow(paren
     statusBar()->addPermanentWidget(m_robust);
     statusBar()->addPermanentWidget(m_stability);
 
-    connect(doc, &DesignDocument::changed, this, &MainWindow::updateStatus);
+    // The window keeps edits within a frame: metrics and loop analysis run on a worker thread.
+    doc->setAsyncAnalysis(true);
+    connect(doc, &DesignDocument::analysisChanged, this, &MainWindow::updateStatus);
     connect(doc, &DesignDocument::error, this, &MainWindow::showError);
     updateStatus();
 }

@@ -26,6 +26,51 @@ QList<QPointF> clampedPoints(const std::vector<double>& x, const std::vector<dou
     return pts;
 }
 
+QList<QPointF> decimateColumns(const QList<QPointF>& points, double keyLo, double keyHi,
+                               int columns, bool logKey) {
+    const auto key = [logKey](double x) { return logKey ? std::log(std::max(x, 1e-300)) : x; };
+    const double k0 = key(keyLo);
+    const double span = key(keyHi) - k0;
+    if (columns < 1 || !(span > 0) || points.size() <= 4 * static_cast<qsizetype>(columns)) {
+        return points;
+    }
+    const double scale = columns / span;
+    QList<QPointF> out;
+    out.reserve(4 * static_cast<qsizetype>(columns) + 8);
+    qsizetype i = 0;
+    const qsizetype n = points.size();
+    while (i < n) {
+        const double c = std::floor((key(points[i].x()) - k0) * scale);
+        // Out-of-range points (c < 0 or c >= columns) are kept one by one.
+        qsizetype j = i + 1;
+        if (c >= 0 && c < columns) {
+            while (j < n && std::floor((key(points[j].x()) - k0) * scale) == c) {
+                ++j;
+            }
+        }
+        qsizetype lo = i, hi = i;
+        for (qsizetype k = i + 1; k < j; ++k) {
+            if (points[k].y() < points[lo].y()) {
+                lo = k;
+            }
+            if (points[k].y() > points[hi].y()) {
+                hi = k;
+            }
+        }
+        // First, min and max in index order, last; each index once.
+        qsizetype picks[4] = {i, std::min(lo, hi), std::max(lo, hi), j - 1};
+        qsizetype previous = -1;
+        for (const qsizetype k : picks) {
+            if (k != previous) {
+                out.append(points[k]);
+                previous = k;
+            }
+        }
+        i = j;
+    }
+    return out;
+}
+
 double niceStep(double span, int intervals) {
     const double raw = span / std::max(intervals, 1);
     if (!(raw > 0) || !std::isfinite(raw)) {
@@ -93,6 +138,13 @@ PlotView::PlotView(const QString& title, const QString& valueTitle, FrequencySca
     m_y->setTickType(QValueAxis::TicksDynamic);
     chart->addAxis(m_y, Qt::AlignLeft);
     setChart(chart);  // the view owns the chart
+    connect(chart, &QChart::plotAreaChanged, this, [this](const QRectF& area) {
+        const int c = static_cast<int>(std::ceil(area.width()));
+        if (c != m_columns) {
+            m_columns = c;
+            emit columnsChanged();
+        }
+    });
     setRenderHint(QPainter::Antialiasing);
     setMinimumSize(280, 200);
 }
@@ -118,7 +170,9 @@ QLineSeries* PlotView::addSeries(const QString& name, const QColor& color, Qt::P
     auto* s = new QLineSeries();
     s->setName(name);
     QPen pen(color);
-    pen.setWidthF(1.6);
+    // Width 1: the raster engine's fast cosmetic stroker. Wider pens go through QStroker and
+    // cost about 8 ms per frame for the design window's ~10 curves (bench-ui).
+    pen.setWidthF(1.0);
     pen.setStyle(style);
     s->setPen(pen);
     chart()->addSeries(s);  // the chart owns the series
@@ -143,11 +197,19 @@ QAreaSeries* PlotView::addArea(const QString& name, const QColor& fill) {
     return area;
 }
 
-void PlotView::setAreaData(QAreaSeries* area, const std::vector<double>& x,
-                           const std::vector<double>& yUpper, const std::vector<double>& yLower,
-                           double lo, double hi) {
-    area->upperSeries()->replace(clampedPoints(x, yUpper, lo, hi));
-    area->lowerSeries()->replace(clampedPoints(x, yLower, lo, hi));
+void PlotView::setAreaToBase(QAreaSeries* area, const QList<QPointF>& points, double base,
+                             bool above) {
+    QList<QPointF> edge = points;
+    for (QPointF& p : edge) {
+        p.setY(above ? std::max(p.y(), base) : std::min(p.y(), base));
+    }
+    QList<QPointF> line;
+    if (!points.isEmpty()) {
+        line = {QPointF(points.constFirst().x(), base), QPointF(points.constLast().x(), base)};
+    }
+    // The area is the polygon of one boundary followed by the other reversed.
+    (above ? area->upperSeries() : area->lowerSeries())->replace(edge);
+    (above ? area->lowerSeries() : area->upperSeries())->replace(line);
 }
 
 void PlotView::setFrequencyRange(double loHz, double hiHz) {
@@ -181,9 +243,14 @@ void PlotView::setValueRange(double lo, double hi, Side side) {
     }
 }
 
-void PlotView::setData(QLineSeries* series, const std::vector<double>& x,
-                       const std::vector<double>& y, double lo, double hi) {
-    series->replace(clampedPoints(x, y, lo, hi));
+QList<QPointF> PlotView::setData(QLineSeries* series, const std::vector<double>& x,
+                                 const std::vector<double>& y, double lo, double hi) {
+    // Before the first layout the plot area is empty: assume a wide plot.
+    const int columns = m_columns > 1 ? std::max(m_columns, 100) : 2000;
+    QList<QPointF> pts = decimateColumns(clampedPoints(x, y, lo, hi), m_xLo, m_xHi, columns,
+                                         m_scale == FrequencyScale::Log);
+    series->replace(pts);
+    return pts;
 }
 
 }  // namespace waterbed::ui

@@ -22,6 +22,14 @@ namespace waterbed::ui {
 QList<QPointF> clampedPoints(const std::vector<double>& x, const std::vector<double>& y, double lo,
                              double hi);
 
+/// Keeps, of each run of consecutive points falling into one of `columns` equal pixel columns
+/// of `key(x)` over [keyLo, keyHi], the first, the lowest, the highest and the last point, in
+/// their original order. The polyline drawn from the result covers exactly the same pixels'
+/// vertical extent as the full one (every column's min and max survive), with at most four
+/// points per column. Points outside the range are kept as they are.
+QList<QPointF> decimateColumns(const QList<QPointF>& points, double keyLo, double keyHi,
+                               int columns, bool logKey);
+
 /// A round tick spacing (1, 2 or 5 times a power of ten) giving about `intervals` intervals.
 double niceStep(double span, int intervals);
 
@@ -52,18 +60,26 @@ public:
     /// value otherwise) and exact powers of ten are widened slightly so their tick is drawn.
     void setFrequencyRange(double loHz, double hiHz);
     void setValueRange(double lo, double hi, Side side = Side::Left);
-    /// Replaces the series' points with clamp(y, lo, hi) (clampedPoints). Pass the limits of the
-    /// quantity (e.g. the core's dB limits), not the axis range: the chart clips to its axes.
-    static void setData(QLineSeries* series, const std::vector<double>& x,
-                        const std::vector<double>& y, double lo, double hi);
+    /// Replaces the series' points with clamp(y, lo, hi) (clampedPoints), decimated to the
+    /// view's pixel columns (decimateColumns) over the current frequency range; call
+    /// setFrequencyRange first. Pass the limits of the quantity (e.g. the core's dB limits), not
+    /// the axis range: the chart clips to its axes. Returns the points given to the series.
+    QList<QPointF> setData(QLineSeries* series, const std::vector<double>& x,
+                           const std::vector<double>& y, double lo, double hi);
 
-    /// Replaces the area's boundaries: upper (x, yUpper) and lower (x, yLower), both clamped.
-    static void setAreaData(QAreaSeries* area, const std::vector<double>& x,
-                            const std::vector<double>& yUpper, const std::vector<double>& yLower,
-                            double lo, double hi);
+    /// Fills between `points` and the horizontal line y = base: the area gets the points with
+    /// y replaced by max(y, base) (above = true) or min(y, base), and a two-point base line.
+    static void setAreaToBase(QAreaSeries* area, const QList<QPointF>& points, double base,
+                              bool above);
 
     QAbstractAxis* frequencyAxis() const { return m_x; }
     QValueAxis* valueAxis(Side side = Side::Left) const;
+    /// Pixel columns of the plot area used for decimation (0 before the first layout).
+    int columns() const { return m_columns; }
+
+signals:
+    /// The plot area changed width: data set with setData should be set again.
+    void columnsChanged();
 
 private:
     FrequencyScale m_scale;
@@ -71,6 +87,7 @@ private:
     QValueAxis* m_y = nullptr;
     QValueAxis* m_y2 = nullptr;
     double m_xLo = 0, m_xHi = 0;
+    int m_columns = 0;
 };
 
 }  // namespace waterbed::ui

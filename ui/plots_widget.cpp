@@ -6,6 +6,7 @@
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -85,12 +86,29 @@ PlotsWidget::PlotsWidget(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     grid->addWidget(m_rPlot, 1, 1);
 
     connect(m_doc, &DesignDocument::changed, this, &PlotsWidget::refresh);
+    // A wider plot area needs more points: decimation follows the pixel columns.
+    for (PlotView* v : {m_qPlot, m_sPlot, m_wPlot, m_rPlot}) {
+        connect(v, &PlotView::columnsChanged, this, &PlotsWidget::scheduleRefresh);
+    }
+    connect(m_doc, &DesignDocument::analysisChanged, this, &PlotsWidget::refreshReadout);
     refresh();
+    refreshReadout();
+}
+
+void PlotsWidget::scheduleRefresh() {
+    if (!m_refreshPending) {
+        m_refreshPending = true;
+        QTimer::singleShot(0, this, [this] {
+            if (m_refreshPending) {
+                refresh();
+            }
+        });
+    }
 }
 
 void PlotsWidget::refresh() {
+    m_refreshPending = false;
     const Responses& r = m_doc->responses();
-    const Metrics& mt = m_doc->metrics();
     const std::vector<double>& hz = r.hz;
     if (hz.empty()) {
         return;
@@ -102,10 +120,10 @@ void PlotsWidget::refresh() {
     const auto [qLo, qHi] = niceRange(r.qDb, -60.0, 60.0, 10.0);
     m_qPlot->setFrequencyRange(fLo, fHi);
     m_qPlot->setValueRange(qLo, qHi);
-    PlotView::setData(m_qMag, hz, r.qDb, kDbLo, kDbHi);
+    m_qPlot->setData(m_qMag, hz, r.qDb, kDbLo, kDbHi);
     const auto [pLo, pHi] = niceRange(r.qDeg, -kPhaseLimit, kPhaseLimit, 45.0);
     m_qPlot->setValueRange(pLo, pHi, PlotView::Side::Right);
-    PlotView::setData(m_qPhase, hz, r.qDeg, -kPhaseLimit, kPhaseLimit);
+    m_qPlot->setData(m_qPhase, hz, r.qDeg, -kPhaseLimit, kPhaseLimit);
 
     std::vector<double> all = r.s0Db;
     all.insert(all.end(), r.sDb.begin(), r.sDb.end());
@@ -113,9 +131,9 @@ void PlotsWidget::refresh() {
     const auto [sLo, sHi] = niceRange(all, -80.0, 40.0, 10.0);
     m_sPlot->setFrequencyRange(fLo, fHi);
     m_sPlot->setValueRange(sLo, sHi);
-    PlotView::setData(m_s0, hz, r.s0Db, kDbLo, kDbHi);
-    PlotView::setData(m_s, hz, r.sDb, kDbLo, kDbHi);
-    PlotView::setData(m_om, hz, r.omDb, kDbLo, kDbHi);
+    m_sPlot->setData(m_s0, hz, r.s0Db, kDbLo, kDbHi);
+    m_sPlot->setData(m_s, hz, r.sDb, kDbLo, kDbHi);
+    m_sPlot->setData(m_om, hz, r.omDb, kDbLo, kDbHi);
 
     std::vector<double> ln(r.omDb.size());
     std::transform(r.omDb.begin(), r.omDb.end(), ln.begin(),
@@ -124,17 +142,12 @@ void PlotsWidget::refresh() {
     const auto [wLo, wHi] = niceRange(ln, -4.0, 4.0, 0.5);
     m_wPlot->setFrequencyRange(0.0, fHi);
     m_wPlot->setValueRange(wLo, wHi);
-    PlotView::setData(m_lnOm, hz, ln, kDbLo * kLn10Over20, kDbHi * kLn10Over20);
-    PlotView::setData(m_zero, {0.0, fHi}, {0.0, 0.0}, wLo, wHi);
-    std::vector<double> zero(ln.size(), 0.0), above(ln.size()), below(ln.size());
-    for (std::size_t i = 0; i < ln.size(); ++i) {
-        above[i] = std::max(ln[i], 0.0);
-        below[i] = std::min(ln[i], 0.0);
-    }
-    const double lnLo = kDbLo * kLn10Over20;
-    const double lnHi = kDbHi * kLn10Over20;
-    PlotView::setAreaData(m_amplification, hz, above, zero, lnLo, lnHi);
-    PlotView::setAreaData(m_attenuation, hz, zero, below, lnLo, lnHi);
+    const QList<QPointF> curve =
+        m_wPlot->setData(m_lnOm, hz, ln, kDbLo * kLn10Over20, kDbHi * kLn10Over20);
+    m_wPlot->setData(m_zero, {0.0, fHi}, {0.0, 0.0}, wLo, wHi);
+    // The areas are bounded by the drawn curve itself and the zero line.
+    PlotView::setAreaToBase(m_amplification, curve, 0.0, true);
+    PlotView::setAreaToBase(m_attenuation, curve, 0.0, false);
 
     std::vector<double> both = r.qDb;
     both.insert(both.end(), r.boundDb.begin(), r.boundDb.end());
@@ -143,9 +156,12 @@ void PlotsWidget::refresh() {
     const auto [rLo, rHi] = niceRange(both, -60.0, std::max(qPeak, 0.0) + 60.0, 10.0);
     m_rPlot->setFrequencyRange(fLo, fHi);
     m_rPlot->setValueRange(rLo, rHi);
-    PlotView::setData(m_rQ, hz, r.qDb, kDbLo, kDbHi);
-    PlotView::setData(m_rBound, hz, r.boundDb, kDbLo, kDbHi);
+    m_rPlot->setData(m_rQ, hz, r.qDb, kDbLo, kDbHi);
+    m_rPlot->setData(m_rBound, hz, r.boundDb, kDbLo, kDbHi);
+}
 
+void PlotsWidget::refreshReadout() {
+    const Metrics& mt = m_doc->metrics();
     QStringList bands;
     const std::vector<double>& bandHz = m_doc->project().design.bandsHz;
     for (std::size_t i = 0; i < mt.bandAttenuationDb.size() && i < bandHz.size(); ++i) {

@@ -20,11 +20,16 @@ class PlotsWidget : public QWidget {
 public:
     explicit PlotsWidget(DesignDocument* doc, QWidget* parent = nullptr);
 
-    /// Redraws every plot from the document's current results.
+    /// Redraws every plot from the document's current responses.
     void refresh();
+    /// Rewrites the waterbed readouts from the document's metrics.
+    void refreshReadout();
 
 private:
+    void scheduleRefresh();
+
     DesignDocument* m_doc;
+    bool m_refreshPending = false;
     PlotView* m_qPlot;
     PlotView* m_sPlot;
     PlotView* m_wPlot;

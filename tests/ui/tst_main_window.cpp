@@ -64,6 +64,8 @@ void TestMainWindow::init() {
     m_dut->resize(1200, 800);
     m_dut->show();
     QVERIFY(QTest::qWaitForWindowExposed(m_dut.get()));
+    // Let the plots re-decimate to their laid-out widths.
+    QTest::qWait(50);
 }
 
 void TestMainWindow::cleanup() {
@@ -204,11 +206,17 @@ void TestMainWindow::waterbedAreasFollowTheCurve() {
     QVERIFY(attenuation);
     const QList<QPointF> curve =
         seriesPoints(*m_dut, "waterbedPlot", QStringLiteral("ln |1 - z^-m Q|"));
+    // The attenuation area lies between min(curve, 0) and the zero line (two points).
     const QList<QPointF> lower = attenuation->lowerSeries()->points();
     QCOMPARE(lower.size(), curve.size());
     for (qsizetype i = 0; i < curve.size(); ++i) {
+        QCOMPARE(lower[i].x(), curve[i].x());
         QCOMPARE(lower[i].y(), std::min(curve[i].y(), 0.0));
     }
+    const QList<QPointF> upper = attenuation->upperSeries()->points();
+    QCOMPARE(upper.size(), 2);
+    QCOMPARE(upper[0].y(), 0.0);
+    QCOMPARE(upper[1].x(), curve.constLast().x());
     const int seriesCount = static_cast<int>(view->chart()->series().size());
     QVERIFY(m_doc->addBand(250.0));
     QTRY_VERIFY(!m_doc->recomputePending());

@@ -1,0 +1,175 @@
+#include "ui/ui_bench.h"
+
+#include <QAbstractScrollArea>
+#include <QApplication>
+#include <QChartView>
+#include <QElapsedTimer>
+#include <QEvent>
+#include <QSlider>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "core/errors.h"
+#include "core/presets.h"
+#include "ui/design_document.h"
+#include "ui/main_window.h"
+
+namespace waterbed::ui {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Counts paint events of the watched widgets.
+class PaintCounter : public QObject {
+public:
+    void watch(QWidget* w) {
+        w->installEventFilter(this);
+        m_count[w] = 0;
+    }
+    void reset() {
+        for (auto& [w, c] : m_count) {
+            c = 0;
+        }
+    }
+    bool allPainted() const {
+        return std::all_of(m_count.begin(), m_count.end(),
+                           [](const auto& e) { return e.second > 0; });
+    }
+    std::size_t size() const { return m_count.size(); }
+
+protected:
+    bool eventFilter(QObject* o, QEvent* e) override {
+        if (e->type() == QEvent::Paint) {
+            auto it = m_count.find(static_cast<QWidget*>(o));
+            if (it != m_count.end()) {
+                ++it->second;
+            }
+        }
+        return false;
+    }
+
+private:
+    std::map<QWidget*, int> m_count;
+};
+
+/// Processes events until the document has recomputed and every watched widget has painted.
+double awaitRepaint(DesignDocument& doc, PaintCounter& counter, Clock::time_point t0) {
+    QElapsedTimer guard;
+    guard.start();
+    while ((doc.recomputePending() || !counter.allPainted()) && guard.elapsed() < 5000) {
+        QApplication::processEvents(QEventLoop::AllEvents);
+    }
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+Project benchProject(int bands) {
+    Project p = preset("wafer-stage");
+    const double lo = 20.0;
+    const double hi = 0.35 * p.design.fs;
+    p.design.bandsHz.clear();
+    for (int i = 0; i < bands; ++i) {
+        const double t = bands == 1 ? 0.5 : static_cast<double>(i) / (bands - 1);
+        p.design.bandsHz.push_back(std::round(lo * std::pow(hi / lo, t)));
+    }
+    p.name = "bench-ui " + std::to_string(bands) + " bands";
+    return p;
+}
+
+LatencyStats latencyStats(std::vector<double> ms) {
+    LatencyStats s;
+    s.samples = static_cast<int>(ms.size());
+    if (ms.empty()) {
+        return s;
+    }
+    std::sort(ms.begin(), ms.end());
+    const auto at = [&](double q) {
+        // Nearest-rank percentile.
+        const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(ms.size())));
+        return ms[std::clamp<std::size_t>(k, 1, ms.size()) - 1];
+    };
+    s.p50Ms = at(0.50);
+    s.p95Ms = at(0.95);
+    s.maxMs = ms.back();
+    return s;
+}
+
+UiBenchResult runUiBench(const UiBenchOptions& o) {
+    if (o.bands < 1 || o.bands > kMaxBands) {
+        throw InputError("--bands", "--bands = " + std::to_string(o.bands) +
+                                        " is out of range: allowed [1, " +
+                                        std::to_string(kMaxBands) + "]");
+    }
+    if (o.steps < 1 || o.steps > 100000) {
+        throw InputError("--steps", "--steps = " + std::to_string(o.steps) +
+                                        " is out of range: allowed [1, 100000]");
+    }
+    DesignDocument doc(benchProject(o.bands));
+    MainWindow window(&doc);
+    window.resize(o.size);
+    window.show();
+    QApplication::processEvents();
+    doc.recomputeNow();
+    QApplication::processEvents();
+
+    PaintCounter counter;
+    for (QChartView* v : window.findChildren<QChartView*>()) {
+        if (v->isVisible()) {
+            counter.watch(v->viewport());
+        }
+    }
+    if (QWidget* z = window.findChild<QWidget*>(QStringLiteral("zPlane")); z && z->isVisible()) {
+        counter.watch(z);
+    }
+    auto* slider = window.findChild<QSlider*>(QStringLiteral("alphaSlider"));
+    if (!slider) {
+        throw std::logic_error("bench-ui: the window has no alpha slider");
+    }
+
+    UiBenchResult r;
+    r.bands = o.bands;
+    r.visiblePlots = static_cast<int>(counter.size());
+    std::vector<double> sliderMs, dragMs, recomputeMs;
+    // A back-and-forth sweep of +-20 slider steps around the preset's alpha: one gesture.
+    const int base = slider->value();
+    slider->setSliderDown(true);
+    for (int k = 0; k < o.steps; ++k) {
+        const int phase = k % 80;
+        const int offset = phase < 40 ? phase - 20 : 60 - phase;
+        const int target =
+            std::clamp(base + offset + (offset >= 0 ? 1 : 0), slider->minimum(), slider->maximum());
+        counter.reset();
+        const Clock::time_point t0 = Clock::now();
+        slider->setValue(target == slider->value() ? target + 1 : target);
+        if (qEnvironmentVariableIsSet("WATERBED_BENCH_TRACE")) {
+            const double edit =
+                std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+            while (doc.recomputePending()) {
+                QApplication::processEvents();
+            }
+            const double rec = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+            const double total = awaitRepaint(doc, counter, t0);
+            std::fprintf(stderr, "edit %.2f  +recompute %.2f  +paint %.2f\n", edit, rec, total);
+        }
+        sliderMs.push_back(awaitRepaint(doc, counter, t0));
+        recomputeMs.push_back(doc.lastRecomputeMs());
+    }
+    slider->setSliderDown(false);
+
+    r.slider = latencyStats(sliderMs);
+    r.drag = latencyStats(dragMs);
+    std::vector<double> all = sliderMs;
+    all.insert(all.end(), dragMs.begin(), dragMs.end());
+    r.all = latencyStats(all);
+    r.recompute = latencyStats(recomputeMs);
+    window.close();
+    return r;
+}
+
+}  // namespace waterbed::ui
