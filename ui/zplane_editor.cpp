@@ -145,8 +145,12 @@ std::vector<LegendItem> legendItems() {
             {Symbol::Fixed, QObject::tr("fixed zero B0")}};
 }
 
-constexpr double kSymbolW = 26.0;  // room for the symbol(s) before the text
 constexpr double kItemGap = 14.0;
+
+/// Room for the symbol(s) before the text (the fixed zeros show a square and a diamond).
+double symbolWidth(Symbol s) {
+    return s == Symbol::Fixed ? 36.0 : 22.0;
+}
 
 /// Flows the legend into rows of `width`; returns the top-left of every item relative to the
 /// legend's origin and the number of rows.
@@ -155,7 +159,7 @@ int legendLayout(double width, const QFontMetricsF& fm, std::vector<QPointF>* po
     double x = 0.0;
     int row = 0;
     for (const LegendItem& item : legendItems()) {
-        const double w = kSymbolW + fm.horizontalAdvance(item.text);
+        const double w = symbolWidth(item.symbol) + fm.horizontalAdvance(item.text);
         if (x > 0.0 && x + w > width) {
             x = 0.0;
             ++row;
@@ -309,10 +313,12 @@ void ZPlaneEditor::rebuildBackground() {
     // Axis names and the real-axis values +-1 (below the axis, outside the circle).
     p.setPen(c.muted);
     const double pad = 3.0;
-    p.drawText(QRectF(m_square.right() - 40.0, m_centre.y() + pad, 40.0 - pad, fm.height()),
-               Qt::AlignRight | Qt::AlignTop, tr("Re"));
-    p.drawText(QRectF(m_centre.x() + pad, m_square.top(), 40.0, fm.height()),
-               Qt::AlignLeft | Qt::AlignTop, tr("Im"));
+    if (m_square.width() >= 300.0) {  // smaller, they would crowd the markers near z = 1
+        p.drawText(QRectF(m_square.right() - 40.0, m_centre.y() + pad, 40.0 - pad, fm.height()),
+                   Qt::AlignRight | Qt::AlignTop, tr("Re"));
+        p.drawText(QRectF(m_centre.x() - 40.0 - pad, m_square.top(), 40.0, fm.height()),
+                   Qt::AlignRight | Qt::AlignTop, tr("Im"));
+    }
     const QPointF one = toWidget({1.0, 0.0});
     const QPointF minusOne = toWidget({-1.0, 0.0});
     p.drawText(QRectF(one.x() + pad, one.y() + pad, 30.0, fm.height()), Qt::AlignLeft, "1");
@@ -371,7 +377,8 @@ void ZPlaneEditor::rebuildBackground() {
                 break;
         }
         p.setPen(c.text);
-        p.drawText(QRectF(o.x() + kSymbolW, o.y(), m_legendRect.width(), fm.height() + 2.0),
+        p.drawText(QRectF(o.x() + symbolWidth(items[i].symbol), o.y(), m_legendRect.width(),
+                          fm.height() + 2.0),
                    Qt::AlignLeft | Qt::AlignVCenter, items[i].text);
     }
     p.end();
@@ -427,7 +434,18 @@ void ZPlaneEditor::paintEvent(QPaintEvent*) {
         }
     }
 
-    // Zeros (o) and poles (x) of Q.
+    // Band markers on the circle; the conjugates lighter.
+    for (std::size_t i = 0; i < d.bandsHz.size(); ++i) {
+        const double w = toRad(d.bandsHz[i], d.fs);
+        p.setPen(QPen(faded(c.band.darker(130)), 1.0));
+        p.setBrush(faded(c.band));
+        p.drawEllipse(toWidget(std::polar(1.0, -w)), s, s);
+        p.setPen(QPen(c.band.darker(130), 1.0));
+        p.setBrush(c.band);
+        p.drawEllipse(toWidget(std::polar(1.0, w)), s, s);
+    }
+
+    // Zeros (o) and poles (x) of Q, over the band markers (poles sit just inside them).
     p.setBrush(Qt::NoBrush);
     p.setPen(QPen(c.zero, 1.6));
     for (const cplx& z : m_zeros) {
@@ -459,17 +477,6 @@ void ZPlaneEditor::paintEvent(QPaintEvent*) {
         const QPointF o = toWidget({0.0, 0.0});
         p.drawText(QPointF(o.x() + s + 2.0, o.y() - s - 1.0),
                    QString::number(std::abs(m_originOrder)));
-    }
-
-    // Band markers on the circle; the conjugates lighter.
-    for (std::size_t i = 0; i < d.bandsHz.size(); ++i) {
-        const double w = toRad(d.bandsHz[i], d.fs);
-        p.setPen(QPen(faded(c.band.darker(130)), 1.0));
-        p.setBrush(faded(c.band));
-        p.drawEllipse(toWidget(std::polar(1.0, -w)), s, s);
-        p.setPen(QPen(c.band.darker(130), 1.0));
-        p.setBrush(c.band);
-        p.drawEllipse(toWidget(std::polar(1.0, w)), s, s);
     }
 
     // Selection and hover rings; the selected / hovered band's frequency beside it.
@@ -516,28 +523,30 @@ void ZPlaneEditor::paintEvent(QPaintEvent*) {
     if (auto q = itemPos(Hit::Kind::FixedZero, m_selZero, false)) {
         p.drawEllipse(*q, s + 4.0, s + 4.0);
     }
-    const int labelBand = m_drag.kind == Hit::Kind::Band
-                              ? m_drag.index
-                              : (m_hover.kind == Hit::Kind::Band ? m_hover.index : m_selBand);
-    if (labelBand >= 0 && labelBand < static_cast<int>(d.bandsHz.size())) {
+    // While a band is hovered or dragged, its frequency in a box just outside its marker (over
+    // the tick labels; the selection's value stays in the readout).
+    const Hit labelled = m_drag.kind == Hit::Kind::Band
+                             ? Hit{Hit::Kind::Band, m_drag.index, m_drag.conjugate}
+                             : (m_hover.kind == Hit::Kind::Band ? m_hover : Hit{});
+    if (labelled.kind == Hit::Kind::Band && labelled.index >= 0 &&
+        labelled.index < static_cast<int>(d.bandsHz.size())) {
         const QFont font = smallFont(this);
         const QFontMetricsF fm(font);
         p.setFont(font);
-        const double hz = d.bandsHz[static_cast<std::size_t>(labelBand)];
-        const double w = toRad(hz, d.fs);
+        const double hz = d.bandsHz[static_cast<std::size_t>(labelled.index)];
+        const double w = toRad(hz, d.fs) * (labelled.conjugate ? -1.0 : 1.0);
         const QString text = tr("%1 Hz").arg(num(hz, 8));
-        const double tw = fm.horizontalAdvance(text);
-        // Inside the circle, towards the centre, so it never collides with the tick labels.
-        const QPointF a = toWidget(std::polar(1.0 - 14.0 / m_scale, w));
-        const double cx = std::cos(w);
-        const double x = cx > 0.3 ? a.x() - tw : (cx < -0.3 ? a.x() : a.x() - tw / 2.0);
-        const QRectF r(x - 2.0, a.y(), tw + 4.0, fm.height());
-        QColor bg = c.base;
-        bg.setAlphaF(0.85f);
-        p.setPen(Qt::NoPen);
-        p.setBrush(bg);
-        p.drawRect(r);
-        p.setPen(c.band.darker(c.base.lightnessF() < 0.5 ? 100 : 115));
+        const double bw = fm.horizontalAdvance(text) + 6.0;
+        const double bh = fm.height() + 2.0;
+        const QPointF a = toWidget(std::polar(1.0 + (s + 5.0) / m_scale, w));
+        const QPointF centre(a.x() + std::cos(w) * bw / 2.0, a.y() - std::sin(w) * bh / 2.0);
+        const double x = std::clamp(centre.x() - bw / 2.0, 0.0, std::max(0.0, width() - bw));
+        const double y = std::clamp(centre.y() - bh / 2.0, 0.0, std::max(0.0, height() - bh));
+        const QRectF r(x, y, bw, bh);
+        p.setPen(QPen(c.band, 1.0));
+        p.setBrush(c.base);
+        p.drawRoundedRect(r, 3.0, 3.0);
+        p.setPen(c.text);
         p.drawText(r, Qt::AlignCenter, text);
     }
 

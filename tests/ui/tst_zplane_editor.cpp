@@ -132,6 +132,7 @@ private slots:
     void dragBandMarker();
     void dragConjugateMarker();
     void dragBandPastNeighbour();
+    void dragOntoNeighbourKeepsLastPosition();
     void fixedZeroAddDragSnapDelete();
     void fixedZeroRefusedForMultiQ();
     void doubleClickOnCircleAddsBand();
@@ -219,9 +220,10 @@ void TestZPlaneEditor::dragBandPastNeighbour() {
     const Project before = doc.project();
     const int steps = doc.undoStack()->count();
 
-    // 100 Hz -> 500 Hz passes 300 Hz (and, with 8 moves, lands on it exactly once: a duplicate
-    // the core refuses, so the band keeps its last accepted position there).
+    // 100 Hz -> 500 Hz passes 300 Hz.
+    QSignalSpy errors(&doc, &DesignDocument::error);
     dragAlong(&w, arc(w, 1.0, rad(100.0, fs), rad(500.0, fs), 8));
+    QCOMPARE(errors.count(), 0);
 
     const std::vector<double>& b = doc.project().design.bandsHz;
     QCOMPARE(b.size(), std::size_t{2});
@@ -232,6 +234,41 @@ void TestZPlaneEditor::dragBandPastNeighbour() {
     QCOMPARE(doc.undoStack()->count(), steps + 1);
     doc.undoStack()->undo();
     QVERIFY(doc.project() == before);
+}
+
+void TestZPlaneEditor::dragOntoNeighbourKeepsLastPosition() {
+    Project p = waterbed::preset("wafer-stage");
+    p.design.bandsHz = {100.0, 300.0};
+    DesignDocument doc(p);
+    ZPlaneEditor w(&doc);
+    showEditor(w);
+    const double fs = doc.project().design.fs;
+    // The frequency the editor gives a pixel: its angle in Hz, rounded to a power-of-ten step
+    // no larger than one pixel of arc.
+    const double step = std::pow(10.0, std::floor(std::log10(fs / (2 * kPi * scaleOf(w)))));
+    QVERIFY(step <= 1.0);  // the 400 px widget: exact decimal rounding below
+    const double inv = std::round(1.0 / step);
+    auto hzAt = [&](QPoint q) {
+        return std::round(std::abs(std::arg(w.toZ(QPointF(q)))) * fs / (2 * kPi) * inv) / inv;
+    };
+    const QPoint last = px(w.toWidget(std::polar(1.0, rad(260.0, fs))));
+    const QPoint onNeighbour = px(w.toWidget(std::polar(1.0, rad(300.0, fs))));
+    QVERIFY(doc.setBandFrequency(1, hzAt(onNeighbour)));  // the neighbour exactly at a pixel
+    const int steps = doc.undoStack()->count();
+    QSignalSpy errors(&doc, &DesignDocument::error);
+
+    std::vector<QPoint> path = arc(w, 1.0, rad(100.0, fs), rad(260.0, fs), 6);
+    path.back() = last;
+    path.push_back(onNeighbour);  // would duplicate band 2: the core refuses it
+    dragAlong(&w, path);
+
+    const std::vector<double>& b = doc.project().design.bandsHz;
+    QCOMPARE(b.size(), std::size_t{2});
+    QCOMPARE(b[0], hzAt(last));  // the last accepted position
+    QCOMPARE(b[1], hzAt(onNeighbour));
+    QCOMPARE(w.selectedBand(), 0);
+    QCOMPARE(errors.count(), 0);  // skipped quietly, not an error message per mouse move
+    QCOMPARE(doc.undoStack()->count(), steps + 1);
 }
 
 void TestZPlaneEditor::fixedZeroAddDragSnapDelete() {
@@ -476,6 +513,16 @@ void TestZPlaneEditor::paintsMarkersAndScreenshot() {
     QCOMPARE(darkImg.pixelColor((w.toWidget(cplx(-0.25, -0.3)) * dpr).toPoint()),
              QColor(0x1e, 0x1e, 0x1e));
     QVERIFY(isBandGreen(darkImg.pixelColor((QPointF(band) * dpr).toPoint())));
+
+    // The minimum size still shows the whole circle (and is what the picture shows).
+    w.setPalette(QPalette());
+    w.resize(w.minimumSizeHint());
+    QCoreApplication::processEvents();
+    QVERIFY(w.toWidget(-1.0).x() > 0.0 && w.toWidget(1.0).x() < w.width());
+    QVERIFY(w.toWidget(cplx(0.0, 1.0)).y() > 0.0 && w.toWidget(cplx(0.0, -1.0)).y() < w.height());
+    moveHeld(&w, band, Qt::NoButton);
+    moveHeld(&w, px(w.toWidget(std::polar(1.0, rad(d.bandsHz[0], fs)))), Qt::NoButton);
+    QVERIFY(w.grab().save("/tmp/zplane-small.png"));
 }
 
 QTEST_MAIN(TestZPlaneEditor)
