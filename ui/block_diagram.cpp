@@ -109,6 +109,16 @@ QString toHtml(const QString& plain) {
     s.replace(sup, QStringLiteral("<sup>\\1</sup>"));
     s.replace(sub, QStringLiteral("<sub>\\1</sub>"));
     s.replace(QStringLiteral("<sup>-"), QStringLiteral("<sup>\u2212"));
+    // Greek names as letters ("alpha_PAA" too, but not "beta" inside "theta").
+    static const std::pair<const char*, const char*> greek[] = {{"theta", "\u03b8"},
+                                                                {"alpha", "\u03b1"},
+                                                                {"beta", "\u03b2"},
+                                                                {"lambda", "\u03bb"},
+                                                                {"eta", "\u03b7"}};
+    for (const auto& [name, letter] : greek) {
+        const QRegularExpression word(QStringLiteral("(?<![A-Za-z])%1(?![A-Za-z])").arg(name));
+        s.replace(word, QString::fromUtf8(letter));
+    }
     return s;
 }
 
@@ -916,6 +926,19 @@ void BlockDiagram::paintEvent(QPaintEvent*) {
     for (const Text& t : m_texts) {
         p.setPen(fg);
         drawRuns(p, t.runs, t.rect, m_labelFont);
+    }
+    // Caption right of the figure buttons, only when it fits whole.
+    const QString caption = m_figure == Figure::Fig1
+                                ? tr("Overview paper, Fig. 1: narrow-band disturbance observer")
+                                : tr("Overview paper, Fig. 7: adaptive narrow-band DOB");
+    const QFontMetricsF wfm(font());
+    const QRectF bar(m_fig7Button->geometry().right() + wfm.height(), m_fig7Button->y(),
+                     width() - m_fig7Button->geometry().right() - 1.4 * wfm.height(),
+                     m_fig7Button->height());
+    if (wfm.horizontalAdvance(caption) <= bar.width()) {
+        p.setFont(font());
+        p.setPen(fg);
+        p.drawText(bar, Qt::AlignRight | Qt::AlignVCenter, caption);
     }
 }
 

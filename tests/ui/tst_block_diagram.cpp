@@ -451,6 +451,8 @@ void TestBlockDiagram::screenshots() {
     dut.setFigure(Figure::Fig7);
     QTest::mouseMove(&dut, dut.blockRect("Q").center().toPoint());
     QVERIFY(dut.grab().save(dir + "/diagram_fig7_dark.png"));
+    const QRect qZoom = dut.blockRect("Q").adjusted(-40, -30, 40, 30).toRect();
+    QVERIFY(dut.grab(qZoom).scaled(qZoom.size() * 4).save(dir + "/diagram_zoom_q.png"));
     QFont f = dut.font();
     f.setPointSizeF(f.pointSizeF() * 2);
     dut.setFont(f);
