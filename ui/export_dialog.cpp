@@ -20,11 +20,33 @@
 #include <exception>
 #include <optional>
 
+#include "app/project_io.h"
 #include "ui/design_document.h"
 
 namespace waterbed::ui {
 
 using app::ExportFormat;
+
+namespace {
+
+/// The filters as the plots name them (ids from app/export.h).
+QString filterLabel(const std::string& id) {
+    if (id == "q") {
+        return QStringLiteral("Q");
+    }
+    if (id == "k") {
+        return QStringLiteral("K");
+    }
+    if (id == "oneMinusZmQ") {
+        return QStringLiteral("1 - z^-m Q");
+    }
+    if (id == "nominalInverse") {
+        return QStringLiteral("z^-m Phat^-1");
+    }
+    return QString::fromStdString(id);
+}
+
+}  // namespace
 
 std::vector<ExportFormat> ExportDialog::formats() {
     return {ExportFormat::Json, ExportFormat::Csv, ExportFormat::Matlab, ExportFormat::Python,
@@ -189,10 +211,12 @@ void ExportDialog::refresh() {
         m_preview->verticalScrollBar()->setValue(scroll);
         QStringList names;
         for (const app::ExportFilter& filter : bundle.filters) {
-            names << tr("%1 (%n section(s))", nullptr, static_cast<int>(filter.sos.size()))
-                         .arg(QString::fromStdString(filter.id));
+            const int n = static_cast<int>(filter.sos.size());
+            const QString label = filterLabel(filter.id);
+            names << (n == 1 ? tr("%1 (1 section)").arg(label)
+                             : tr("%1 (%2 sections)").arg(label).arg(n));
         }
-        QString info = tr("Exports %1. Polynomials in z^-1, ascending powers; second-order "
+        QString info = tr("Exports %1 as polynomials in z^-1 (ascending powers) and second-order "
                           "sections [b0, b1, b2, a0, a1, a2].")
                            .arg(names.join(QStringLiteral(", ")));
         if (!bundle.warnings.empty()) {
@@ -229,8 +253,7 @@ bool ExportDialog::copyToClipboard() {
         return false;
     }
     clipboard->setText(t);
-    showStatus(tr("Copied %n line(s) to the clipboard.", nullptr,
-                  static_cast<int>(t.count(QLatin1Char('\n')))));
+    showStatus(tr("Copied %1 lines to the clipboard.").arg(t.count(QLatin1Char('\n'))));
     return true;
 }
 
@@ -288,6 +311,12 @@ bool ExportDialog::saveTo(const QString& path) {
         const app::ExportBundle bundle = app::makeExportBundle(m_doc->project().name, built.loop.q,
                                                                built.inverse, m_doc->warnings());
         app::writeExport(bundle, f, path);
+    } catch (const app::IoError& e) {
+        // writeExport words its message for the CLI ("--out: cannot write PATH: reason").
+        QString what = QString::fromStdString(e.what());
+        what.remove(QRegularExpression(QStringLiteral("^--out: ")));
+        showError(tr("Cannot save: %1").arg(what));
+        return false;
     } catch (const std::exception& e) {
         showError(tr("Cannot save %1: %2").arg(QDir::toNativeSeparators(path), e.what()));
         return false;

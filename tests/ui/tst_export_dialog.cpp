@@ -10,6 +10,7 @@
 #include <QFontInfo>
 #include <QGuiApplication>
 #include <QLabel>
+#include <QPalette>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -241,6 +242,20 @@ void TestExportDialog::screenshot() {
     m_dut->setFormat(ExportFormat::Python);
     const QString file = QDir(QString::fromUtf8(out)).filePath(QStringLiteral("export_dialog.png"));
     QVERIFY(m_dut->grab().save(file));
+
+    // The error state in a dark palette: the message must stay readable.
+    QPalette dark;
+    dark.setColor(QPalette::Window, QColor(0x2b, 0x2b, 0x2b));
+    dark.setColor(QPalette::WindowText, QColor(0xe0, 0xe0, 0xe0));
+    dark.setColor(QPalette::Base, QColor(0x1e, 0x1e, 0x1e));
+    dark.setColor(QPalette::Text, QColor(0xe0, 0xe0, 0xe0));
+    dark.setColor(QPalette::Button, QColor(0x3c, 0x3c, 0x3c));
+    dark.setColor(QPalette::ButtonText, QColor(0xe0, 0xe0, 0xe0));
+    m_dut->setPalette(dark);
+    m_dut->setFormat(ExportFormat::C);
+    QVERIFY(!m_dut->saveTo(QStringLiteral("/nonexistent-dir/q.h")));
+    QVERIFY(m_dut->grab().save(
+        QDir(QString::fromUtf8(out)).filePath(QStringLiteral("export_dialog_error.png"))));
 }
 
 QTEST_MAIN(TestExportDialog)
