@@ -457,6 +457,10 @@ void TestBlockDiagram::screenshots() {
     f.setPointSizeF(f.pointSizeF() * 2);
     dut.setFont(f);
     QVERIFY(dut.grab().save(dir + "/diagram_fig7_presentation.png"));
+    dut.resize(600, 300);
+    QVERIFY(dut.grab().save(dir + "/diagram_fig7_min_presentation.png"));
+    dut.resize(1600, 900);
+    QVERIFY(dut.grab().save(dir + "/diagram_fig7_large_presentation.png"));
 }
 
 QTEST_MAIN(TestBlockDiagram)
