@@ -1,4 +1,5 @@
-// `waterbed render`: the design window as a PNG, without a display (offscreen platform).
+// `waterbed render`: the design window or its simulation tab as a PNG, without a display
+// (offscreen platform).
 
 #include <QApplication>
 #include <QBuffer>
@@ -7,6 +8,7 @@
 
 #include "app/cli_common.h"
 #include "app/command.h"
+#include "app/project_io.h"
 #include "core/errors.h"
 #include "ui/render.h"
 
@@ -33,12 +35,15 @@ QSize parseSize(const QString& text) {
 
 int runRender(const QStringList& args) {
     CommandLine cl(QStringLiteral("render"),
-                   QStringLiteral("Renders the design window on a project as a PNG image (no "
-                                  "display needed: the offscreen platform is used unless "
-                                  "QT_QPA_PLATFORM says otherwise)."));
+                   QStringLiteral("Renders the design window on a project, or its simulation "
+                                  "tab after running the project's scenario (default: the tab's "
+                                  "starting scenario), as a PNG image (no display needed: the "
+                                  "offscreen platform is used unless QT_QPA_PLATFORM says "
+                                  "otherwise)."));
     cl.addSourceOptions();
     cl.addOutOption(QStringLiteral("Write the PNG image to FILE (required)."));
     cl.addOption({"size", "Window size in pixels (default 1400x900).", "WxH", "1400x900"});
+    cl.addOption({"tab", "What to render: design (default) or simulation.", "TAB", "design"});
     if (const auto code = cl.parse(args)) {
         return *code;
     }
@@ -48,12 +53,23 @@ int runRender(const QStringList& args) {
             throw InputError("--out", "--out FILE is required");
         }
         const QSize size = parseSize(cl.value(QStringLiteral("size")));
+        const QString tab = cl.value(QStringLiteral("tab"));
+        if (tab != QLatin1String("design") && tab != QLatin1String("simulation")) {
+            throw InputError("--tab",
+                             "--tab = \"" + tab.toStdString() + "\": allowed design, simulation");
+        }
         const Project project = requireSource(cl);
         if (!qobject_cast<QApplication*>(QCoreApplication::instance())) {
             printError(QStringLiteral("render: needs a QApplication (internal error)"));
             return int{kFailure};
         }
-        const QImage image = ui::renderDesignWindow(project, size);
+        std::optional<sim::Scenario> scenario;
+        if (tab == QLatin1String("simulation") && cl.isSet(QStringLiteral("project"))) {
+            scenario = loadProjectDocument(cl.value(QStringLiteral("project"))).simulation;
+        }
+        const QImage image = tab == QLatin1String("simulation")
+                                 ? ui::renderSimulationTab(project, scenario, size)
+                                 : ui::renderDesignWindow(project, size);
         QByteArray png;
         QBuffer buffer(&png);
         buffer.open(QIODevice::WriteOnly);
@@ -68,7 +84,7 @@ int runRender(const QStringList& args) {
 
 const CommandRegistrar registrar{
     {QStringLiteral("render"),
-     QStringLiteral("Render the design window as a PNG (--preset NAME | --project FILE)."),
+     QStringLiteral("Render the design window or the simulation tab (--tab) as a PNG."),
      &runRender}};
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "ui/design_document.h"
 #include "ui/main_window.h"
+#include "ui/simulation_tab.h"
 
 namespace waterbed::ui {
 
@@ -19,6 +20,20 @@ QImage renderDesignWindow(const Project& project, const QSize& size) {
     QApplication::processEvents();
     QImage image = window.grab().toImage();
     window.close();
+    return image;
+}
+
+QImage renderSimulationTab(const Project& project, const std::optional<sim::Scenario>& scenario,
+                           const QSize& size) {
+    DesignDocument doc(project, scenario);
+    SimulationTab tab(&doc);
+    tab.resize(size);
+    tab.show();
+    QApplication::processEvents();
+    tab.runAndWait();
+    QApplication::processEvents();  // the plots re-decimate to their laid-out widths
+    QImage image = tab.grab().toImage();
+    tab.close();
     return image;
 }
 
