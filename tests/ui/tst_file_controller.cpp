@@ -3,6 +3,7 @@
 // question, autosave and crash recovery (#4).
 
 #include <QAction>
+#include <QApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -10,11 +11,14 @@
 #include <QJsonObject>
 #include <QLockFile>
 #include <QMenu>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 #include <memory>
 
@@ -55,6 +59,28 @@ void writeBytes(const QString& path, const QByteArray& bytes) {
     QCOMPARE(f.write(bytes), bytes.size());
 }
 
+/// Answers the next modal message box by clicking the button whose text contains `button`
+/// (empty: the default button); records the box's text.
+void answerNextMessageBox(const QString& button, QString* text, int tries = 200) {
+    QTimer::singleShot(10, [button, text, tries] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (!box) {
+            if (tries > 0) {
+                answerNextMessageBox(button, text, tries - 1);  // not shown yet
+            }
+            return;
+        }
+        *text = box->text();
+        QAbstractButton* target = box->defaultButton();
+        for (QAbstractButton* b : box->buttons()) {
+            if (!button.isEmpty() && b->text().remove(QLatin1Char('&')).contains(button)) {
+                target = b;
+            }
+        }
+        QTest::mouseClick(target, Qt::LeftButton);
+    });
+}
+
 QByteArray readBytes(const QString& path) {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
@@ -89,6 +115,7 @@ private slots:
     void cleanShutdownRemovesRecovery();
     void unconfirmedExitKeepsLatestState();
     void liveSessionsAreNotRecoverable();
+    void interactiveDialogs();
 
 private:
     std::unique_ptr<FileController> makeController(DesignDocument* doc) const;
@@ -607,6 +634,44 @@ void TestFileController::liveSessionsAreNotRecoverable() {
     QCOMPARE(doc.project().design.alpha, 0.9);
     QVERIFY(!QFileInfo::exists(dead));
     QVERIFY(QFileInfo::exists(live));  // the live session's file is untouched
+}
+
+void TestFileController::interactiveDialogs() {
+    // The real message boxes, answered by clicking their buttons.
+    m_dut->setInteractive(true);
+    QVERIFY(m_doc->setAlpha(0.9));
+    QString text;
+    answerNextMessageBox(QStringLiteral("Cancel"), &text);
+    QVERIFY(!m_dut->maybeSave());
+    QVERIFY2(text.contains(QStringLiteral("unsaved changes")), qPrintable(text));
+    QVERIFY(m_dut->isModified());
+    answerNextMessageBox(QStringLiteral("Discard"), &text);
+    QVERIFY(m_dut->maybeSave());
+
+    // An open error is shown in a warning box (and still sent to message()).
+    QSignalSpy messages(m_dut.get(), &FileController::message);
+    answerNextMessageBox(QString(), &text);
+    QVERIFY(!m_dut->openFile(path(QStringLiteral("absent.json"))));
+    QVERIFY2(text.contains(QStringLiteral("absent.json")), qPrintable(text));
+    QCOMPARE(messages.count(), 1);
+
+    // Recovery question: Later keeps the file, Restore restores it.
+    QVERIFY(m_doc->setAlpha(0.85));  // Discard covered the previous edit
+    m_dut->autosaveNow();
+    const DocumentState edited = m_doc->state();
+    m_dut->simulateCrash();
+    m_dut.reset();
+    DesignDocument doc(waterbed::preset("wafer-stage"));
+    auto next = makeController(&doc);
+    next->setInteractive(true);
+    answerNextMessageBox(QStringLiteral("Later"), &text);
+    QVERIFY(!next->offerRecovery());
+    QVERIFY2(text.contains(QStringLiteral("did not shut down cleanly")), qPrintable(text));
+    QCOMPARE(next->recoverableFiles().size(), 1);
+    answerNextMessageBox(QStringLiteral("Restore"), &text);
+    QVERIFY(next->offerRecovery());
+    QVERIFY(doc.state() == edited);
+    QVERIFY(next->isModified());
 }
 
 QTEST_MAIN(TestFileController)
