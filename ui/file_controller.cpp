@@ -390,7 +390,14 @@ void FileController::clearRecentFiles() {
 }
 
 void FileController::rebuildRecentMenu() {
-    m_recentMenu->clear();
+    // The rebuild can run inside one of these actions' triggered() (opening a recent file
+    // updates the list), so the old actions are detached now and deleted later.
+    for (QAction* a : m_recentMenu->actions()) {
+        m_recentMenu->removeAction(a);
+        a->setObjectName(QString());
+        a->setParent(nullptr);
+        a->deleteLater();
+    }
     const QStringList files = recentFiles();
     for (int i = 0; i < files.size(); ++i) {
         const QString& p = files[i];
