@@ -226,6 +226,9 @@ void ZPlaneEditor::onDocumentChanged() {
         m_poles.emplace_back(0.0, 0.0);
     }
     const DesignSpec& d = m_doc->project().design;
+    if (d.fs != m_backgroundFs) {
+        m_backgroundValid = false;
+    }
     if (m_selBand >= static_cast<int>(d.bandsHz.size())) {
         m_selBand = -1;
     }
@@ -383,6 +386,7 @@ void ZPlaneEditor::rebuildBackground() {
     }
     p.end();
     m_backgroundValid = true;
+    m_backgroundFs = fs;
 }
 
 void ZPlaneEditor::paintEvent(QPaintEvent*) {

@@ -116,6 +116,7 @@ private:
     QRectF m_legendRect;
     QPixmap m_background;
     bool m_backgroundValid = false;
+    double m_backgroundFs = 0.0;  // the tick labels in Hz depend on the sample rate
     // Cached per document change: the finite poles and zeros of Q, and the net multiplicity of
     // z = 0 (> 0: zeros, < 0: poles).
     std::vector<std::complex<double>> m_poles;
