@@ -4,6 +4,7 @@
 #include <QChart>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -25,6 +26,7 @@
 #include <QRegularExpression>
 #include <QSaveFile>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QSvgGenerator>
@@ -129,6 +131,45 @@ std::pair<double, double> rangeOf(const std::vector<const QList<QPointF>*>& list
     const double step = niceStep(hi - lo, 5);
     const double pad = 0.03 * (hi - lo);
     return {step * std::floor((lo - pad) / step), step * std::ceil((hi + pad) / step)};
+}
+
+/// The SI prefix (of metres, seconds, ...) in which the tick step over `span` is an integer in
+/// [1, 1000): exact tick arithmetic, so 0 reads "0" and not "-1.35525e-20".
+std::pair<double, QString> siScale(double span) {
+    if (!(span > 0.0) || !std::isfinite(span)) {
+        return {1.0, QString()};
+    }
+    const double step = niceStep(span, 5);
+    const int e3 = std::clamp(static_cast<int>(std::ceil(-std::log10(step) / 3.0 - 1e-9)), -2, 5);
+    static const QString prefixes[] = {
+        QStringLiteral("M"), QStringLiteral("k"), QString(),           QStringLiteral("m"),
+        QStringLiteral("µ"), QStringLiteral("n"), QStringLiteral("p"), QStringLiteral("f")};
+    return {std::pow(10.0, 3 * e3), prefixes[e3 + 2]};
+}
+
+/// Scales the points' values into the SI prefix that suits their range (siScale), sets the
+/// value axis title "<quantity> (<prefix><unit>)" and a range covering them.
+void showScaled(PlotView* view, const QString& quantity, const QString& unit,
+                std::vector<std::pair<QLineSeries*, QList<QPointF>>> series) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& [s, pts] : series) {
+        for (const QPointF& p : pts) {
+            lo = std::min(lo, p.y());
+            hi = std::max(hi, p.y());
+        }
+    }
+    const auto [scale, prefix] = siScale(hi - lo);
+    std::vector<const QList<QPointF>*> lists;
+    for (auto& [s, pts] : series) {
+        for (QPointF& p : pts) {
+            p.setY(p.y() * scale);
+        }
+        s->replace(pts);
+        lists.push_back(&pts);
+    }
+    view->valueAxis()->setTitleText(QStringLiteral("%1 (%2%3)").arg(quantity, prefix, unit));
+    const auto [a, b] = rangeOf(lists);
+    view->setValueRange(a, b);
 }
 
 QList<QPointF> clampList(QList<QPointF> pts) {
@@ -347,8 +388,8 @@ QWidget* SimulationTab::buildEditor() {
     m_tones->setColumnWidth(1, 85);
     m_tones->setColumnWidth(2, 65);
     m_tones->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_tones->setMinimumHeight(110);
-    m_tones->setMaximumHeight(170);
+    m_tones->setMinimumHeight(90);
+    m_tones->setMaximumHeight(140);
     connect(m_tones, &QTableWidget::cellChanged, this, &SimulationTab::onToneEdited);
     dv->addWidget(m_tones);
 
@@ -481,6 +522,13 @@ QWidget* SimulationTab::buildEditor() {
     // Adaptation -------------------------------------------------------------------------------
     auto* paa = new QGroupBox(tr("Adaptation (O sec. 3)"));
     auto* pf = new QFormLayout(paa);
+    m_qInfo = new QLabel();
+    m_qInfo->setObjectName(QStringLiteral("qInfo"));
+    m_qInfo->setWordWrap(true);
+    m_qInfo->setToolTip(
+        tr("Q(theta) is rebuilt from the identified frequencies with the design "
+           "tab's settings; edit them there"));
+    pf->addRow(m_qInfo);
     m_algorithm = new QComboBox();
     m_algorithm->setObjectName(QStringLiteral("algorithm"));
     m_algorithm->addItems(
@@ -576,15 +624,21 @@ QWidget* SimulationTab::buildEditor() {
     connect(defaults, &QPushButton::clicked, this,
             [this] { m_doc->setScenario(std::nullopt, tr("Default scenario")); });
     connect(m_auto, &QCheckBox::toggled, this, [this] { inputsChanged(); });
-    v->addWidget(runBox);
     v->addStretch();
 
+    // The scenario scrolls; Run, Cancel and the progress stay in view.
     auto* scroll = new QScrollArea();
     scroll->setWidget(content);
     scroll->setWidgetResizable(true);
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setMinimumWidth(content->sizeHint().width() + 24);
-    return scroll;
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setMinimumWidth(content->sizeHint().width() + 16);
+    auto* left = new QWidget();
+    auto* lv = new QVBoxLayout(left);
+    lv->setContentsMargins(0, 0, 0, 0);
+    lv->addWidget(scroll, 1);
+    lv->addWidget(runBox);
+    return left;
 }
 
 QWidget* SimulationTab::buildResults() {
@@ -605,7 +659,7 @@ QWidget* SimulationTab::buildResults() {
     m_freqPlot->setObjectName(QStringLiteral("frequencyPlot"));
     m_freqPlot->frequencyAxis()->setTitleText(tr("Time (s)"));
     for (int i = 0; i < kMaxTrueSeries; ++i) {
-        m_true.push_back(m_freqPlot->addSeries(tr("true"), base, Qt::DashLine));
+        m_true.push_back(m_freqPlot->addSeries(tr("true"), QColor(0x30, 0x30, 0x30), Qt::DashLine));
     }
     const QColor palette[] = {est, dob, QColor(0x2a, 0x9d, 0x3a), QColor(0x8e, 0x44, 0xad)};
     for (int i = 0; i < sim::kMaxPaaOrder; ++i) {
@@ -722,6 +776,12 @@ void SimulationTab::refreshEditor() {
         bands << num(b);
     }
     m_guesses->setPlaceholderText(tr("design bands: %1").arg(bands.join(QStringLiteral(", "))));
+    const DesignSpec& d = m_doc->project().design;
+    m_qInfo->setText(tr("Q from the design tab: %1, α = %2, β = %3, g = %4, m = %5, fs = %6 Hz")
+                         .arg(d.method == Method::Direct ? tr("direct") : tr("multi-Q"),
+                              num(d.alpha), num(d.beta), num(d.g))
+                         .arg(d.m)
+                         .arg(num(d.fs)));
     m_updating = false;
 }
 
@@ -729,9 +789,10 @@ void SimulationTab::refreshTones(const sim::Scenario& s) {
     m_tones->setRowCount(static_cast<int>(s.tones.size()));
     for (std::size_t i = 0; i < s.tones.size(); ++i) {
         const sim::Tone& t = s.tones[i];
-        const QString cells[] = {num(t.hz), num(t.amplitude),
-                                 num(t.phaseRad * 180.0 / std::numbers::pi),
-                                 formatEvents(t.events)};
+        // Six digits fit the columns; the value changes only when the text is edited.
+        const QString cells[] = {
+            QString::number(t.hz, 'g', 6), QString::number(t.amplitude, 'g', 6),
+            QString::number(t.phaseRad * 180.0 / std::numbers::pi, 'g', 6), formatEvents(t.events)};
         for (int c = 0; c < 4; ++c) {
             QTableWidgetItem* item = m_tones->item(static_cast<int>(i), c);
             if (!item) {
@@ -739,6 +800,12 @@ void SimulationTab::refreshTones(const sim::Scenario& s) {
                 m_tones->setItem(static_cast<int>(i), c, item);
             }
             item->setText(cells[c]);
+            item->setData(Qt::UserRole, cells[c]);
+            if (c < 3) {
+                item->setToolTip(num(c == 0   ? t.hz
+                                     : c == 1 ? t.amplitude
+                                              : t.phaseRad * 180.0 / std::numbers::pi));
+            }
         }
     }
     m_removeTone->setEnabled(!s.tones.empty());
@@ -753,7 +820,11 @@ void SimulationTab::onToneEdited(int row, int column) {
         return;
     }
     sim::Tone& t = s.tones[static_cast<std::size_t>(row)];
-    const QString text = m_tones->item(row, column)->text().trimmed();
+    QTableWidgetItem* item = m_tones->item(row, column);
+    const QString text = item->text().trimmed();
+    if (text == item->data(Qt::UserRole).toString()) {
+        return;  // unchanged: the shown (rounded) text must not overwrite the exact value
+    }
     const QString names[] = {tr("frequency"), tr("amplitude"), tr("phase"), tr("steps / chirps")};
     const QString label = tr("Tone %1 %2").arg(row + 1).arg(names[column]);
     if (column == 3) {
@@ -964,10 +1035,18 @@ void SimulationTab::showRun() {
 
 void SimulationTab::resizeEvent(QResizeEvent* event) {
     QWidget::resizeEvent(event);
-    m_replotTimer->start();  // columns follow the plot width
+    m_replotTimer->start();  // columns follow the plot width (fitMetrics runs there too)
 }
 
 void SimulationTab::replot() {
+    QElapsedTimer timer;
+    timer.start();
+    replotSeries();
+    m_lastReplotMs = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+    fitMetrics();
+}
+
+void SimulationTab::replotSeries() {
     if (!m_run) {
         for (QLineSeries* s : {m_yBase, m_y, m_psdBefore, m_psdAfter, m_adapt}) {
             s->clear();
@@ -994,13 +1073,10 @@ void SimulationTab::replot() {
 
     {  // position error
         const int cols = plotColumns(m_errorPlot);
-        const QList<QPointF> base = clampList(decimateMinMax(signal(r.yBaseline, 0, 1), cols));
-        const QList<QPointF> y = clampList(decimateMinMax(signal(r.y, 0, 1), cols));
-        m_yBase->replace(base);
-        m_y->replace(y);
         m_errorPlot->setFrequencyRange(0.0, tEnd);
-        const auto [lo, hi] = rangeOf({&base, &y});
-        m_errorPlot->setValueRange(lo, hi);
+        showScaled(m_errorPlot, tr("y"), tr("m"),
+                   {{m_yBase, clampList(decimateMinMax(signal(r.yBaseline, 0, 1), cols))},
+                    {m_y, clampList(decimateMinMax(signal(r.y, 0, 1), cols))}});
     }
     {  // frequencies
         const int cols = plotColumns(m_freqPlot);
@@ -1054,12 +1130,10 @@ void SimulationTab::replot() {
     }
     {  // adaptation error
         const int cols = plotColumns(m_adaptPlot);
-        const QList<QPointF> e =
-            clampList(decimateMinMax(signal(m_run->adaptationError, 0, 1), cols));
-        m_adapt->replace(e);
         m_adaptPlot->setFrequencyRange(0.0, tEnd);
-        const auto [lo, hi] = rangeOf({&e});
-        m_adaptPlot->setValueRange(lo, hi);
+        showScaled(
+            m_adaptPlot, tr("e"), tr("m"),
+            {{m_adapt, clampList(decimateMinMax(signal(m_run->adaptationError, 0, 1), cols))}});
     }
 }
 
@@ -1125,9 +1199,26 @@ void SimulationTab::fillMetrics() {
         }
         m_warnings->setText(lines.join(QStringLiteral("<br>")));
     }
+    fitMetrics();
+}
+
+void SimulationTab::fitMetrics() {
+    // Columns share the width while their contents fit; below that they keep their contents'
+    // width and the table scrolls sideways (nothing is clipped).
+    QHeaderView* h = m_metrics->horizontalHeader();
+    int need = 0;
+    for (int c = 0; c < ColumnCount; ++c) {
+        const QTableWidgetItem* item = m_metrics->item(0, c);
+        const int cell = item ? m_metrics->fontMetrics().horizontalAdvance(item->text()) + 12 : 0;
+        need += std::max(h->sectionSizeHint(c), cell);
+    }
+    const bool fits = need <= m_metrics->viewport()->width();
+    h->setSectionResizeMode(fits ? QHeaderView::Stretch : QHeaderView::ResizeToContents);
+    m_metrics->setHorizontalScrollBarPolicy(fits ? Qt::ScrollBarAlwaysOff : Qt::ScrollBarAlwaysOn);
     m_metrics->resizeRowsToContents();
-    m_metrics->setFixedHeight(m_metrics->horizontalHeader()->sizeHint().height() +
-                              m_metrics->rowHeight(0) + 2 * m_metrics->frameWidth());
+    m_metrics->setFixedHeight(h->sizeHint().height() + m_metrics->rowHeight(0) +
+                              2 * m_metrics->frameWidth() +
+                              (fits ? 0 : m_metrics->horizontalScrollBar()->sizeHint().height()));
 }
 
 bool SimulationTab::useIdentifiedFrequencies() {

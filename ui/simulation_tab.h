@@ -90,6 +90,8 @@ public:
     /// Writes one plot as PNG or SVG (by the file's suffix), atomically.
     bool exportPlot(Plot plot, const QString& path);
     PlotView* plotView(Plot plot) const;
+    /// Wall time of the last update of the four plots (decimation and series replace), in ms.
+    double lastReplotMs() const { return m_lastReplotMs; }
 
 signals:
     /// A run finished and its result is shown.
@@ -119,7 +121,9 @@ private:
     void onFailed(const QString& message);
     void showRun();
     void replot();
+    void replotSeries();
     void fillMetrics();
+    void fitMetrics();
     void updateState();
     void chooseCsv();
     void choosePlot(Plot plot);
@@ -148,6 +152,7 @@ private:
     QLabel* m_status = nullptr;
     QLabel* m_stale = nullptr;
     QLabel* m_warnings = nullptr;
+    QLabel* m_qInfo = nullptr;
     QTableWidget* m_metrics = nullptr;
     QPushButton* m_useFrequencies = nullptr;
     QPushButton* m_exportCsv = nullptr;
@@ -172,6 +177,7 @@ private:
     bool m_statusIsError = false;
     /// Measured engine speed in samples x order per second (updated after every run).
     double m_rate = 2.0e6;
+    double m_lastReplotMs = 0.0;
 };
 
 }  // namespace waterbed::ui

@@ -374,6 +374,7 @@ void TestSimulationTab::millionSamplesPlotDecimated() {
     qInfo("10^6-sample run (n = 1) and display: %lld ms (engine %.0f ms)",
           static_cast<long long>(timer.elapsed()), m_dut->shownRun()->elapsedSeconds * 1e3);
     QCOMPARE(m_dut->shownRun()->result.samples, std::int64_t{1'000'000});
+    qInfo("decimation + replace of the four plots: %.1f ms", m_dut->lastReplotMs());
     waterbed::ui::PlotView* view = m_dut->plotView(SimulationTab::Plot::PositionError);
     const int columns = static_cast<int>(view->chart()->plotArea().width());
     for (QAbstractSeries* series : view->chart()->series()) {
@@ -387,7 +388,8 @@ void TestSimulationTab::millionSamplesPlotDecimated() {
     m_dut->resize(1200, 800);
     QTRY_VERIFY(static_cast<int>(view->chart()->plotArea().width()) != columns);
     QApplication::processEvents();
-    qInfo("resize + replot of 10^6 samples: %lld ms", static_cast<long long>(timer.elapsed()));
+    qInfo("resize + relayout + replot of 10^6 samples: %lld ms (plots %.1f ms)",
+          static_cast<long long>(timer.elapsed()), m_dut->lastReplotMs());
 }
 
 void TestSimulationTab::renderTabSimulationViaExecutable() {
