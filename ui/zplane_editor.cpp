@@ -1012,6 +1012,18 @@ void ZPlaneEditor::leaveEvent(QEvent* e) {
     }
 }
 
+void ZPlaneEditor::hideEvent(QHideEvent* e) {
+    QWidget::hideEvent(e);
+    // A drag cut short (window hidden, tab switched) gets no release: close its gesture here so
+    // later edits do not merge into it.
+    if (m_drag.kind != Hit::Kind::None) {
+        m_doc->endGesture();
+        m_drag = {};
+    }
+    m_mouseInside = false;
+    m_hover = {};
+}
+
 void ZPlaneEditor::fillMenu(QMenu& menu, QPointF p) {
     const DesignSpec& d = m_doc->project().design;
     const cplx z = toZ(p);

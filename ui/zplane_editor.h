@@ -67,6 +67,7 @@ protected:
     void contextMenuEvent(QContextMenuEvent* e) override;
     void keyPressEvent(QKeyEvent* e) override;
     void leaveEvent(QEvent* e) override;
+    void hideEvent(QHideEvent* e) override;
 
 private:
     /// What is under a point: a band marker, a fixed zero, a pole or zero of Q.

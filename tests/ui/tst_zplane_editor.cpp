@@ -130,6 +130,7 @@ class TestZPlaneEditor : public QObject {
 private slots:
     void mappingIsSquareAndCentred();
     void dragBandMarker();
+    void hidingEndsTheDragGesture();
     void dragConjugateMarker();
     void dragBandPastNeighbour();
     void dragOntoNeighbourKeepsLastPosition();
@@ -189,6 +190,24 @@ void TestZPlaneEditor::dragBandMarker() {
     QVERIFY(doc.project() == before);
     doc.undoStack()->redo();
     QVERIFY(doc.project() == after);
+}
+
+void TestZPlaneEditor::hidingEndsTheDragGesture() {
+    DesignDocument doc(waterbed::preset("wafer-stage"));
+    ZPlaneEditor w(&doc);
+    showEditor(w);
+    const double fs = doc.project().design.fs;
+    const int steps = doc.undoStack()->count();
+    const std::vector<QPoint> path = arc(w, 1.0, rad(100.0, fs), rad(200.0, fs));
+    QTest::mousePress(&w, Qt::LeftButton, Qt::NoModifier, path.front());
+    for (std::size_t i = 1; i < path.size(); ++i) {
+        moveHeld(&w, path[i]);
+    }
+    w.hide();  // no release comes
+    QCOMPARE(doc.undoStack()->count(), steps + 1);
+    // A later edit of the same quantity is a step of its own, not merged into the drag.
+    QVERIFY(doc.setBandFrequency(0, 250.0));
+    QCOMPARE(doc.undoStack()->count(), steps + 2);
 }
 
 void TestZPlaneEditor::dragConjugateMarker() {
