@@ -760,7 +760,7 @@ QString ZPlaneEditor::readout() const {
     if (m_mouseInside) {
         first = positionText(toZ(m_mouse));
     } else {
-        first = tr("Drag bands along the circle and fixed zeros in the disk; double-click adds");
+        first = tr("Drag markers; double-click adds, Delete removes");
     }
     QString second;
     const Hit shown =
