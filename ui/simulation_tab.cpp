@@ -192,6 +192,17 @@ void showOnlyFirstMarker(QChart* chart, const std::vector<QLineSeries*>& series)
     }
 }
 
+/// x rounded to 3 significant digits, so that a generated guess reads "62.4", not
+/// "62.400000000000006" (divides by an exact power of ten).
+double roundTo3Digits(double x) {
+    if (!(x > 0.0) || !std::isfinite(x)) {
+        return x;
+    }
+    const int e = 2 - static_cast<int>(std::floor(std::log10(x)));
+    return e >= 0 ? std::round(x * std::pow(10.0, e)) / std::pow(10.0, e)
+                  : std::round(x / std::pow(10.0, -e)) * std::pow(10.0, -e);
+}
+
 QString formatSigma(double v) {
     return QString::number(v, 'e', 2);
 }
@@ -408,7 +419,7 @@ QWidget* SimulationTab::buildEditor() {
         sim::Tone t =
             s.tones.empty() ? defaultScenario(m_doc->project()).tones.front() : s.tones.back();
         if (!s.tones.empty()) {
-            t.hz = std::min(t.hz * 1.3, 0.45 * fs);
+            t.hz = roundTo3Digits(std::min(t.hz * 1.3, 0.45 * fs));
         }
         t.phaseRad = 0.0;
         t.events.clear();
@@ -862,7 +873,7 @@ void SimulationTab::onOrderChanged(int n) {
     const double fs = m_doc->project().design.fs;
     std::vector<double> g = s.paa.guessHz.empty() ? m_doc->project().design.bandsHz : s.paa.guessHz;
     while (static_cast<int>(g.size()) < n) {
-        g.push_back(g.empty() ? 0.02 * fs : std::min(1.3 * g.back(), 0.45 * fs));
+        g.push_back(roundTo3Digits(g.empty() ? 0.02 * fs : std::min(1.3 * g.back(), 0.45 * fs)));
     }
     g.resize(static_cast<std::size_t>(n));
     s.paa.guessHz = g;
@@ -1226,7 +1237,15 @@ bool SimulationTab::useIdentifiedFrequencies() {
         showStatus(tr("Use identified frequencies: no run with identified frequencies yet."), true);
         return false;
     }
-    return m_doc->setBands(m_run->result.finalEstimatedHz, tr("Use identified frequencies"));
+    m_committing = true;
+    m_lastError.clear();
+    const bool ok =
+        m_doc->setBands(m_run->result.finalEstimatedHz, tr("Use identified frequencies"));
+    m_committing = false;
+    if (!ok) {
+        showStatus(tr("Use identified frequencies: %1").arg(m_lastError), true);
+    }
+    return ok;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -14,6 +14,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -83,6 +84,7 @@ private slots:
     void useIdentifiedFrequenciesIsOneUndoStep();
     void refusedEditsNameTheField();
     void toneTableEditsEventsAndTones();
+    void orderSpinBoxSetsTheGuesses();
     void csvExportHasEveryRowAndNoNan();
     void plotsExportAsPngAndSvg();
     void millionSamplesPlotDecimated();
@@ -312,7 +314,26 @@ void TestSimulationTab::toneTableEditsEventsAndTones() {
     table->setCurrentCell(0, 0);
     QTest::mouseClick(button(*m_dut, "removeTone"), Qt::LeftButton);
     QCOMPARE(m_doc->scenario()->tones.size(), std::size_t{1});
-    QCOMPARE(m_doc->scenario()->tones[0].hz, std::min(18.0 * 1.3, 0.45 * 2500.0));
+    QCOMPARE(m_doc->scenario()->tones[0].hz, 23.4);  // 18 Hz x 1.3, to 3 digits
+}
+
+void TestSimulationTab::orderSpinBoxSetsTheGuesses() {
+    auto* order = m_dut->findChild<QSpinBox*>(QStringLiteral("order"));
+    QVERIFY(order);
+    QCOMPARE(order->value(), 1);
+    order->setFocus();
+    QTest::keyClick(order, Qt::Key_Up);  // n = 2: one more guess, 30 % above the last
+    QVERIFY(m_doc->scenario());
+    QCOMPARE(m_doc->scenario()->paa.guessHz, (std::vector<double>{48.0, 62.4}));
+    auto* guesses = m_dut->findChild<QLineEdit*>(QStringLiteral("guesses"));
+    QCOMPARE(guesses->text(), QStringLiteral("48, 62.4"));
+    typeInto(*m_dut, "guesses", QStringLiteral("30 45 60"));
+    QCOMPARE(order->value(), 3);
+    QCOMPARE(m_doc->scenario()->paa.guessHz, (std::vector<double>{30.0, 45.0, 60.0}));
+    typeInto(*m_dut, "guesses", QStringLiteral(""));  // empty: the design's bands (100 Hz)
+    QVERIFY(m_doc->scenario()->paa.guessHz.empty());
+    QCOMPARE(order->value(), 1);
+    QCOMPARE(guesses->placeholderText(), QStringLiteral("design bands: 100"));
 }
 
 void TestSimulationTab::csvExportHasEveryRowAndNoNan() {
