@@ -236,7 +236,9 @@ SimulationTab::SimulationTab(DesignDocument* doc, QWidget* parent)
     m_autoTimer->setSingleShot(true);
     m_autoTimer->setInterval(150);
     connect(m_autoTimer, &QTimer::timeout, this, [this] {
-        if (!resultIsCurrent() && m_auto->isChecked() && estimatedRunSeconds() < kAutoRunSeconds) {
+        // A hidden tab (the design tab in front) runs when it is shown (showEvent).
+        if (isVisible() && !resultIsCurrent() && m_auto->isChecked() &&
+            estimatedRunSeconds() < kAutoRunSeconds) {
             run();
         }
     });
@@ -1042,6 +1044,11 @@ void SimulationTab::showRun() {
     replot();
     fillMetrics();
     updateState();
+}
+
+void SimulationTab::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    inputsChanged();  // the settings may have changed while the tab was hidden
 }
 
 void SimulationTab::resizeEvent(QResizeEvent* event) {

@@ -176,6 +176,15 @@ void TestSimulationTab::designChangeReruns() {
     QVERIFY(m_doc->setAlpha(0.97));
     QTRY_VERIFY_WITH_TIMEOUT(m_dut->resultIsCurrent() && !m_dut->isRunning(), 30000);
     QCOMPARE(m_dut->shownRun()->project.design.alpha, 0.97);
+    // Hidden (another tab in front): no run until it is shown again.
+    m_dut->hide();
+    QVERIFY(m_doc->setAlpha(0.96));
+    QTest::qWait(400);
+    QVERIFY(!m_dut->isRunning());
+    QCOMPARE(m_dut->shownRun()->project.design.alpha, 0.97);
+    m_dut->show();
+    QTRY_VERIFY_WITH_TIMEOUT(m_dut->resultIsCurrent() && !m_dut->isRunning(), 30000);
+    QCOMPARE(m_dut->shownRun()->project.design.alpha, 0.96);
 }
 
 void TestSimulationTab::cancelMidRunDiscardsTheResult() {
