@@ -14,7 +14,11 @@ target_link_libraries(waterbed_appcore PUBLIC waterbed_core waterbed_sim Qt6::Co
 target_compile_definitions(waterbed_appcore PUBLIC WATERBED_VERSION="${PROJECT_VERSION}")
 
 file(GLOB WATERBED_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(waterbed main.cpp ${WATERBED_COMMAND_SOURCES})
+# The icon is compiled into the executable itself: from a static library the resource would be
+# dropped (nothing references its initializer).
+add_executable(waterbed main.cpp ${WATERBED_COMMAND_SOURCES}
+               ${CMAKE_SOURCE_DIR}/resources/resources.qrc)
+set_target_properties(waterbed PROPERTIES AUTORCC ON)
 target_link_libraries(waterbed PRIVATE waterbed_appcore waterbed_ui)
 install(TARGETS waterbed RUNTIME DESTINATION bin)
 target_link_libraries(waterbed PRIVATE waterbed_sim)

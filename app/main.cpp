@@ -1,10 +1,13 @@
 // The `waterbed` executable: subcommands run headless on QCoreApplication (no display needed);
-// without any argument it opens the design window on the wafer-stage preset. Where no window can
-// be shown (offscreen platform, no display) it prints the help instead.
+// without any argument it opens the design window on the wafer-stage preset (offering to recover
+// a crashed session's work), `waterbed FILE.json` opens the window on a project file. Where no
+// window can be shown (offscreen platform, no display) it prints the help instead.
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QFileInfo>
+#include <QIcon>
 #include <QStringList>
 #include <algorithm>
 #include <cstring>
@@ -14,6 +17,7 @@
 #include "app/command.h"
 #include "core/presets.h"
 #include "ui/design_document.h"
+#include "ui/file_controller.h"
 #include "ui/main_window.h"
 
 namespace {
@@ -61,7 +65,11 @@ int main(int argc, char* argv[]) {
     // Commands that draw widgets: they run on a QApplication, offscreen unless told otherwise.
     const char* name = commandName(argc, argv);
     const bool render = std::strcmp(name, "render") == 0 || std::strcmp(name, "bench-ui") == 0;
-    const bool gui = argc == 1 && canShowWindow();
+    // `waterbed FILE`: a project file (not a command name) opens the window on it.
+    const bool fileArgument = argc == 2 && argv[1][0] != '-' &&
+                              !waterbed::app::findCommand(QString::fromLocal8Bit(argv[1])) &&
+                              QFileInfo(QString::fromLocal8Bit(argv[1])).isFile();
+    const bool gui = (argc == 1 || fileArgument) && canShowWindow();
     if (render && !qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     }
@@ -71,8 +79,13 @@ int main(int argc, char* argv[]) {
     } else {
         appObject = std::make_unique<QCoreApplication>(argc, argv);
     }
+    QCoreApplication::setOrganizationName(QStringLiteral("Waterbed"));
     QCoreApplication::setApplicationName(QStringLiteral("waterbed"));
     QCoreApplication::setApplicationVersion(QStringLiteral(WATERBED_VERSION));
+    if (qobject_cast<QApplication*>(appObject.get())) {
+        QGuiApplication::setDesktopFileName(QStringLiteral("io.github.waterbed.Waterbed"));
+        QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/waterbed.svg")));
+    }
 
     QCommandLineParser parser;
     parser.setApplicationDescription(
@@ -97,7 +110,19 @@ int main(int argc, char* argv[]) {
         waterbed::ui::DesignDocument doc(waterbed::preset("wafer-stage"));
         waterbed::ui::MainWindow window(&doc);
         window.show();
+        if (fileArgument) {
+            // A bad file leaves the preset open and says why in a message box.
+            window.files()->openFile(QString::fromLocal8Bit(argv[1]));
+        } else {
+            window.files()->offerRecovery();
+        }
         return QCoreApplication::exec();
+    }
+    if (fileArgument) {
+        printError(QStringLiteral("waterbed: cannot open a window on %1: no display (use a "
+                                  "subcommand, e.g. `waterbed analyze --project %1`)")
+                       .arg(QString::fromLocal8Bit(argv[1])));
+        return kFailure;
     }
     const QStringList positional = parser.positionalArguments();
     if (parser.isSet(QStringLiteral("help")) || positional.isEmpty()) {

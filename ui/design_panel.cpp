@@ -1,5 +1,6 @@
 #include "ui/design_panel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -8,6 +9,7 @@
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QLocale>
+#include <QMenu>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -88,6 +90,71 @@ int DesignPanel::alphaToSlider(double alpha) {
     return static_cast<int>(std::lround(std::clamp(t, 0.0, 1.0) * kAlphaSteps));
 }
 
+double DesignPanel::sliderToBeta(int position, double alpha) {
+    const double t = static_cast<double>(std::clamp(position, 0, kAlphaSteps)) / kAlphaSteps;
+    // Never alpha itself: beta must stay above alpha.
+    return 1.0 - (1.0 - alpha) * t * (1.0 - 1.0 / kAlphaSteps);
+}
+
+int DesignPanel::betaToSlider(double beta, double alpha) {
+    const double span = (1.0 - alpha) * (1.0 - 1.0 / kAlphaSteps);
+    const double t = span > 0 ? (1.0 - beta) / span : 0.0;
+    return static_cast<int>(std::lround(std::clamp(t, 0.0, 1.0) * kAlphaSteps));
+}
+
+double DesignPanel::sliderToUnit(int position) {
+    return static_cast<double>(std::clamp(position, 1, kAlphaSteps)) / kAlphaSteps;
+}
+
+int DesignPanel::unitToSlider(double v) {
+    return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * kAlphaSteps));
+}
+
+namespace {
+
+QSlider* unitSlider(const QString& name, const QString& tip) {
+    auto* s = new QSlider(Qt::Horizontal);
+    s->setObjectName(name);
+    s->setRange(0, DesignPanel::kAlphaSteps);
+    s->setPageStep(DesignPanel::kAlphaSteps / 20);
+    s->setToolTip(tip);
+    return s;
+}
+
+QWidget* row(QWidget* slider, QWidget* box, QWidget* lead = nullptr) {
+    auto* w = new QWidget();
+    auto* l = new QHBoxLayout(w);
+    l->setContentsMargins(0, 0, 0, 0);
+    if (lead) {
+        l->addWidget(lead);
+    }
+    l->addWidget(slider, 1);
+    l->addWidget(box);
+    return w;
+}
+
+QString kindName(FixedZero::Kind k) {
+    switch (k) {
+        case FixedZero::Kind::Dc:
+            return DesignPanel::tr("DC (z = 1)");
+        case FixedZero::Kind::Nyquist:
+            return DesignPanel::tr("Nyquist (z = -1)");
+        case FixedZero::Kind::Real:
+            return DesignPanel::tr("Real");
+        case FixedZero::Kind::Pair:
+            return DesignPanel::tr("Complex pair");
+    }
+    return {};
+}
+
+}  // namespace
+
+void DesignPanel::connectSlider(QSlider* slider, const std::function<void(int)>& set) {
+    connect(slider, &QSlider::sliderPressed, m_doc, &DesignDocument::beginGesture);
+    connect(slider, &QSlider::sliderReleased, m_doc, &DesignDocument::endGesture);
+    connect(slider, &QSlider::valueChanged, this, set);
+}
+
 DesignPanel::DesignPanel(DesignDocument* doc, QWidget* parent) : QWidget(parent), m_doc(doc) {
     auto* bandsBox = new QGroupBox(tr("Bands"));
     m_bands = new QTableWidget(0, 1);
@@ -144,22 +211,95 @@ DesignPanel::DesignPanel(DesignDocument* doc, QWidget* parent) : QWidget(parent)
                      tr("Detuning g in (0, 1]: Q~ = g Q (Y Prop. 5) trades depth for robustness."));
     m_gain->setObjectName(QStringLiteral("gain"));
 
-    auto* alphaRow = new QHBoxLayout();
-    alphaRow->addWidget(m_alphaSlider, 1);
-    alphaRow->addWidget(m_alpha);
+    m_delaySlider = new QSlider(Qt::Horizontal);
+    m_delaySlider->setObjectName(QStringLiteral("delaySlider"));
+    m_delaySlider->setRange(0, kMaxDelay);
+    m_delaySlider->setPageStep(1);
+    m_delaySlider->setTickPosition(QSlider::TicksBelow);
+    m_delaySlider->setToolTip(m_delay->toolTip());
+    m_betaSlider = unitSlider(QStringLiteral("betaSlider"),
+                              tr("Beta from 1 (left) down to just above alpha (right)."));
+    m_gainSlider = unitSlider(QStringLiteral("gainSlider"), m_gain->toolTip());
+    m_k0 = spinBox(0.0001, 1.0, 4, 0.01, QString(),
+                   tr("K = k of the m = 0 design (Y eq. 11), in (0, 1]."));
+    m_k0->setObjectName(QStringLiteral("k0"));
+    m_k0Slider = unitSlider(QStringLiteral("k0Slider"), m_k0->toolTip());
+    m_etaOn = new QCheckBox();
+    m_etaOn->setObjectName(QStringLiteral("etaOn"));
+    m_etaOn->setToolTip(tr("Cascaded IIR enhancement B = 1 - eta A_1/A_alpha (Y eq. 17)."));
+    m_eta = spinBox(0.0001, 1.0, 4, 0.01, QString(),
+                    tr("Cascaded IIR enhancement eta in (0, 1] (Y eq. 17): a deeper, wider "
+                       "stop band at the price of more amplification elsewhere."));
+    m_eta->setObjectName(QStringLiteral("eta"));
+    m_etaSlider = unitSlider(QStringLiteral("etaSlider"), m_eta->toolTip());
+
     auto* form = new QFormLayout(qBox);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     form->addRow(tr("Method"), m_method);
-    form->addRow(tr("Delay m"), m_delay);
-    form->addRow(tr("Alpha"), alphaRow);
+    form->addRow(tr("Delay m"), row(m_delaySlider, m_delay));
+    form->addRow(tr("Alpha"), row(m_alphaSlider, m_alpha));
     form->addRow(tr("Notch width"), m_width);
-    form->addRow(tr("Beta"), m_beta);
-    form->addRow(tr("Detuning g"), m_gain);
+    form->addRow(tr("Beta"), row(m_betaSlider, m_beta));
+    form->addRow(tr("Detuning g"), row(m_gainSlider, m_gain));
+    m_k0Row = row(m_k0Slider, m_k0);
+    form->addRow(tr("k (m = 0)"), m_k0Row);
+    form->addRow(tr("Eta (IIR)"), row(m_etaSlider, m_eta, m_etaOn));
+
+    auto* zerosBox = new QGroupBox(tr("Fixed zeros B0 (Y eq. 15, direct method)"));
+    m_zeros = new QTableWidget(0, 3);
+    m_zeros->setObjectName(QStringLiteral("fixedZeroTable"));
+    m_zeros->setHorizontalHeaderLabels({tr("Kind"), tr("Value / radius"), tr("Angle (Hz)")});
+    m_zeros->horizontalHeader()->setStretchLastSection(true);
+    m_zeros->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_zeros->verticalHeader()->setDefaultSectionSize(m_zeros->fontMetrics().height() + 8);
+    m_zeros->setItemDelegate(new BandDelegate(m_zeros));
+    m_zeros->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_zeros->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_zeros->setToolTip(
+        tr("Zeros of Q placed by hand: real zeros r in [-1, 1], pairs with radius in (0, 1] "
+           "at an angle given in Hz. Also draggable in the z-plane."));
+    m_zeros->setMinimumHeight(70);
+    m_zeros->setMaximumHeight(150);
+    m_addZero = new QPushButton(tr("Add"));
+    m_addZero->setObjectName(QStringLiteral("addFixedZero"));
+    auto* zeroMenu = new QMenu(m_addZero);
+    for (const FixedZero::Kind k : {FixedZero::Kind::Dc, FixedZero::Kind::Nyquist,
+                                    FixedZero::Kind::Real, FixedZero::Kind::Pair}) {
+        QAction* a = zeroMenu->addAction(kindName(k));
+        a->setObjectName(QStringLiteral("addFixedZero%1").arg(static_cast<int>(k)));
+        connect(a, &QAction::triggered, this, [this, k] { addFixedZero(static_cast<int>(k)); });
+    }
+    m_addZero->setMenu(zeroMenu);
+    m_removeZero = new QPushButton(tr("Remove"));
+    m_removeZero->setObjectName(QStringLiteral("removeFixedZero"));
+    auto* zeroButtons = new QHBoxLayout();
+    zeroButtons->addWidget(m_addZero);
+    zeroButtons->addWidget(m_removeZero);
+    zeroButtons->addStretch();
+    auto* zerosLayout = new QVBoxLayout(zerosBox);
+    zerosLayout->addWidget(m_zeros);
+    zerosLayout->addLayout(zeroButtons);
 
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(bandsBox);
     layout->addWidget(qBox);
+    layout->addWidget(zerosBox);
     layout->addStretch();
+
+    connectSlider(m_delaySlider, [this](int m) { m_doc->setDelay(m); });
+    connectSlider(m_betaSlider, [this](int v) {
+        m_doc->setBeta(sliderToBeta(v, m_doc->project().design.alpha));
+    });
+    connectSlider(m_gainSlider, [this](int v) { m_doc->setGain(sliderToUnit(v)); });
+    connectSlider(m_k0Slider, [this](int v) { m_doc->setK0(sliderToUnit(v)); });
+    connectSlider(m_etaSlider, [this](int v) { m_doc->setEta(sliderToUnit(v)); });
+    connect(m_k0, &QDoubleSpinBox::valueChanged, this, [this](double k) { m_doc->setK0(k); });
+    connect(m_eta, &QDoubleSpinBox::valueChanged, this, [this](double e) { m_doc->setEta(e); });
+    connect(m_etaOn, &QCheckBox::toggled, this, [this](bool on) {
+        m_doc->setEta(on ? std::optional<double>(m_eta->value()) : std::nullopt);
+    });
+    connect(m_zeros, &QTableWidget::cellChanged, this, &DesignPanel::onFixedZeroEdited);
+    connect(m_removeZero, &QPushButton::clicked, this, &DesignPanel::removeFixedZero);
 
     connect(m_bands, &QTableWidget::itemChanged, this,
             [this](QTableWidgetItem* item) { onBandEdited(item->row()); });
@@ -169,10 +309,7 @@ DesignPanel::DesignPanel(DesignDocument* doc, QWidget* parent) : QWidget(parent)
         m_doc->setMethod(static_cast<Method>(m_method->itemData(i).toInt()));
     });
     connect(m_delay, &QSpinBox::valueChanged, this, [this](int m) { m_doc->setDelay(m); });
-    connect(m_alphaSlider, &QSlider::sliderPressed, m_doc, &DesignDocument::beginGesture);
-    connect(m_alphaSlider, &QSlider::sliderReleased, m_doc, &DesignDocument::endGesture);
-    connect(m_alphaSlider, &QSlider::valueChanged, this,
-            [this](int v) { m_doc->setAlpha(sliderToAlpha(v)); });
+    connectSlider(m_alphaSlider, [this](int v) { m_doc->setAlpha(sliderToAlpha(v)); });
     connect(m_alpha, &QDoubleSpinBox::valueChanged, this, [this](double a) { m_doc->setAlpha(a); });
     connect(m_width, &QDoubleSpinBox::valueChanged, this,
             [this](double w) { m_doc->setNotchWidthHz(w); });
@@ -231,6 +368,110 @@ void DesignPanel::sync() {
         const QSignalBlocker b(m_gain);
         m_gain->setValue(d.g);
     }
+    const auto syncSlider = [](QSlider* s, int v) {
+        if (!s->isSliderDown()) {
+            const QSignalBlocker b(s);
+            s->setValue(v);
+        }
+    };
+    syncSlider(m_delaySlider, d.m);
+    syncSlider(m_betaSlider, betaToSlider(d.beta, d.alpha));
+    syncSlider(m_gainSlider, unitToSlider(d.g));
+    syncSlider(m_k0Slider, unitToSlider(d.k0));
+    {
+        const QSignalBlocker b(m_k0);
+        m_k0->setValue(d.k0);
+    }
+    m_k0Row->setEnabled(d.m == 0);
+    {
+        const QSignalBlocker b1(m_etaOn);
+        const QSignalBlocker b2(m_eta);
+        m_etaOn->setChecked(d.eta.has_value());
+        if (d.eta) {
+            m_eta->setValue(*d.eta);
+        }
+    }
+    if (d.eta) {
+        syncSlider(m_etaSlider, unitToSlider(*d.eta));
+    }
+    m_eta->setEnabled(d.eta.has_value());
+    m_etaSlider->setEnabled(d.eta.has_value());
+    {
+        const QSignalBlocker b(m_zeros);
+        const int n = static_cast<int>(d.fixedZeros.size());
+        m_zeros->setRowCount(n);
+        for (int i = 0; i < n; ++i) {
+            const FixedZero& z = d.fixedZeros[static_cast<std::size_t>(i)];
+            const bool hasValue =
+                z.kind == FixedZero::Kind::Real || z.kind == FixedZero::Kind::Pair;
+            const bool hasHz = z.kind == FixedZero::Kind::Pair;
+            auto* kind = new QTableWidgetItem(kindName(z.kind));
+            kind->setFlags(kind->flags() & ~Qt::ItemIsEditable);
+            m_zeros->setItem(i, 0, kind);
+            auto* value = new QTableWidgetItem();
+            if (hasValue) {
+                value->setData(Qt::EditRole, z.value);
+            } else {
+                value->setFlags(value->flags() & ~Qt::ItemIsEditable);
+            }
+            m_zeros->setItem(i, 1, value);
+            auto* hz = new QTableWidgetItem();
+            if (hasHz) {
+                hz->setData(Qt::EditRole, z.hz);
+            } else {
+                hz->setFlags(hz->flags() & ~Qt::ItemIsEditable);
+            }
+            m_zeros->setItem(i, 2, hz);
+        }
+    }
+    m_removeZero->setEnabled(!d.fixedZeros.empty());
+    const bool direct = d.method == Method::Direct;
+    m_zeros->setEnabled(direct);
+    m_addZero->setEnabled(direct);
+}
+
+void DesignPanel::onFixedZeroEdited(int row, int column) {
+    const DesignSpec& d = m_doc->project().design;
+    if (row < 0 || row >= static_cast<int>(d.fixedZeros.size()) || column < 1) {
+        return;
+    }
+    FixedZero z = d.fixedZeros[static_cast<std::size_t>(row)];
+    bool ok = false;
+    const double v = m_zeros->item(row, column)->data(Qt::EditRole).toDouble(&ok);
+    if (!ok) {
+        sync();
+        return;
+    }
+    (column == 1 ? z.value : z.hz) = v;
+    if (!m_doc->setFixedZero(row, z)) {
+        sync();
+    }
+}
+
+void DesignPanel::addFixedZero(int kind) {
+    const DesignSpec& d = m_doc->project().design;
+    FixedZero z;
+    z.kind = static_cast<FixedZero::Kind>(kind);
+    if (z.kind == FixedZero::Kind::Real) {
+        z.value = 0.5;
+    } else if (z.kind == FixedZero::Kind::Pair) {
+        // Between the bands: a quarter of the sample rate unless a band sits there.
+        z.value = 0.9;
+        z.hz = d.fs / 4;
+        if (std::find(d.bandsHz.begin(), d.bandsHz.end(), z.hz) != d.bandsHz.end()) {
+            z.hz = d.fs / 3;
+        }
+    }
+    m_doc->addFixedZero(z);
+}
+
+void DesignPanel::removeFixedZero() {
+    const int n = static_cast<int>(m_doc->project().design.fixedZeros.size());
+    int r = m_zeros->currentRow();
+    if (r < 0 || r >= n) {
+        r = n - 1;
+    }
+    m_doc->removeFixedZero(r);
 }
 
 void DesignPanel::onBandEdited(int row) {

@@ -1,10 +1,14 @@
 #pragma once
 /// @file
 /// The design panel: bands (add, remove, edit), method, m, alpha (slider, value and the equivalent
-/// notch width in Hz), beta and the detuning g. It reads a DesignDocument and sends it edits.
+/// notch width in Hz), beta, the detuning g, k (m = 0), the cascaded IIR eta and the fixed zeros
+/// B0. Every numeric control is a slider and a spin box; a slider sweep is one undo step. It reads
+/// a DesignDocument and sends it edits.
 
 #include <QWidget>
+#include <functional>
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QPushButton;
@@ -25,6 +29,13 @@ public:
     static constexpr int kAlphaSteps = 1000;
     static double sliderToAlpha(int position);
     static int alphaToSlider(double alpha);
+    /// Beta slider: position 0 is beta = 1, kSteps is beta just above alpha (linear in
+    /// (1 - beta) / (1 - alpha)).
+    static double sliderToBeta(int position, double alpha);
+    static int betaToSlider(double beta, double alpha);
+    /// Slider of a value in (0, 1]: position p is p / kSteps (at least one step).
+    static double sliderToUnit(int position);
+    static int unitToSlider(double v);
 
     /// Shows the document's values (signals blocked, so nothing is sent back).
     void sync();
@@ -33,6 +44,11 @@ private:
     void onBandEdited(int row);
     void addBand();
     void removeBand();
+    void onFixedZeroEdited(int row, int column);
+    void addFixedZero(int kind);
+    void removeFixedZero();
+    /// Connects a slider so that a press..release is one gesture and each move sends `set`.
+    void connectSlider(QSlider* slider, const std::function<void(int)>& set);
 
     DesignDocument* m_doc;
     QTableWidget* m_bands;
@@ -43,8 +59,20 @@ private:
     QSlider* m_alphaSlider;
     QDoubleSpinBox* m_alpha;
     QDoubleSpinBox* m_width;
+    QSlider* m_delaySlider;
     QDoubleSpinBox* m_beta;
+    QSlider* m_betaSlider;
     QDoubleSpinBox* m_gain;
+    QSlider* m_gainSlider;
+    QDoubleSpinBox* m_k0;
+    QSlider* m_k0Slider;
+    QWidget* m_k0Row;
+    QCheckBox* m_etaOn;
+    QDoubleSpinBox* m_eta;
+    QSlider* m_etaSlider;
+    QTableWidget* m_zeros;
+    QPushButton* m_addZero;
+    QPushButton* m_removeZero;
 };
 
 }  // namespace waterbed::ui

@@ -2,53 +2,158 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QUndoStack>
+#include <algorithm>
 
 #include "core/presets.h"
+#include "ui/block_diagram.h"
 #include "ui/design_document.h"
 #include "ui/design_panel.h"
+#include "ui/export_dialog.h"
+#include "ui/file_controller.h"
+#include "ui/plot_helper.h"
 #include "ui/plots_widget.h"
+#include "ui/simulation_tab.h"
+#include "ui/zplane_editor.h"
 
 namespace waterbed::ui {
 
 MainWindow::MainWindow(DesignDocument* doc, QWidget* parent) : QMainWindow(parent), m_doc(doc) {
+    m_normalFont = font();
+    // The window keeps edits within a frame: metrics and loop analysis run on a worker thread.
+    doc->setAsyncAnalysis(true);
+    m_files = new FileController(doc, this, this);
+
     m_panel = new DesignPanel(doc);
     m_panel->setObjectName(QStringLiteral("designPanel"));
     auto* scroll = new QScrollArea();
     scroll->setWidget(m_panel);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setMinimumWidth(m_panel->sizeHint().width() + 20);
+    scroll->setMinimumWidth(std::min(m_panel->sizeHint().width() + 20, 300));
+    m_zplane = new ZPlaneEditor(doc);
+    m_zplane->setObjectName(QStringLiteral("zPlane"));
+    auto* left = new QSplitter(Qt::Vertical);
+    left->addWidget(scroll);
+    left->addWidget(m_zplane);
+    left->setStretchFactor(0, 3);
+    left->setStretchFactor(1, 2);
+    left->setChildrenCollapsible(false);
     m_plots = new PlotsWidget(doc);
     m_plots->setObjectName(QStringLiteral("plots"));
-    auto* splitter = new QSplitter(Qt::Horizontal);
-    splitter->addWidget(scroll);
-    splitter->addWidget(m_plots);
-    splitter->setStretchFactor(0, 0);
-    splitter->setStretchFactor(1, 1);
-    splitter->setChildrenCollapsible(false);
-    setCentralWidget(splitter);
+    auto* design = new QSplitter(Qt::Horizontal);
+    design->setObjectName(QStringLiteral("designSplitter"));
+    design->addWidget(left);
+    design->addWidget(m_plots);
+    design->setStretchFactor(0, 0);
+    design->setStretchFactor(1, 1);
+    design->setChildrenCollapsible(false);
 
+    m_tabs = new QTabWidget();
+    m_tabs->setObjectName(QStringLiteral("tabs"));
+    m_tabs->setDocumentMode(true);
+    m_tabs->addTab(design, tr("&Design"));
+    m_simulation = new SimulationTab(doc);
+    m_simulation->setObjectName(QStringLiteral("simulationTab"));
+    m_tabs->addTab(m_simulation, tr("&Simulation"));
+    setCentralWidget(m_tabs);
+
+    // Teaching: the loop diagram docks below the plots (View > Loop diagram, F6), so the curve
+    // of the block under the mouse is emphasized where it can be seen.
+    m_diagram = new BlockDiagram(doc);
+    m_diagram->setObjectName(QStringLiteral("blockDiagram"));
+    m_diagramDock = new QDockWidget(tr("Loop diagram"), this);
+    m_diagramDock->setObjectName(QStringLiteral("diagramDock"));
+    m_diagramDock->setWidget(m_diagram);
+    addDockWidget(Qt::BottomDockWidgetArea, m_diagramDock);
+    m_diagramDock->hide();
+    connect(m_diagram, &BlockDiagram::blockHovered, m_plots, &PlotsWidget::highlight);
+    connect(m_diagram, &BlockDiagram::blockActivated, m_plots, &PlotsWidget::highlight);
+
+    buildMenus();
+
+    m_stability = new QLabel();
+    m_stability->setObjectName(QStringLiteral("stabilityStatus"));
+    m_robust = new QLabel();
+    m_robust->setObjectName(QStringLiteral("robustStatus"));
+    m_warnings = new QLabel();
+    m_warnings->setObjectName(QStringLiteral("warningsStatus"));
+    statusBar()->addPermanentWidget(m_warnings, 1);
+    statusBar()->addPermanentWidget(m_robust);
+    statusBar()->addPermanentWidget(m_stability);
+
+    connect(doc, &DesignDocument::analysisChanged, this, &MainWindow::updateStatus);
+    connect(doc, &DesignDocument::changed, this, &MainWindow::updateStatus);
+    connect(doc, &DesignDocument::error, this, &MainWindow::showError);
+    connect(m_files, &FileController::message, this, &MainWindow::showError);
+    connect(m_files, &FileController::titleChanged, this, &QWidget::setWindowTitle);
+    connect(m_files, &FileController::modifiedChanged, this, &QWidget::setWindowModified);
+    setWindowTitle(m_files->windowTitle());
+    setWindowModified(m_files->isModified());
+    updateStatus();
+}
+
+void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    m_files->addToMenu(file);
+    file->addSeparator();
+    QAction* exportAction =
+        file->addAction(tr("&Export coefficients…"), this, &MainWindow::showExportDialog);
+    exportAction->setObjectName(QStringLiteral("fileExport"));
+    exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = doc->undoStack()->createUndoAction(this, tr("&Undo"));
+    QAction* undo = m_doc->undoStack()->createUndoAction(this, tr("&Undo"));
     undo->setObjectName(QStringLiteral("undo"));
     undo->setShortcut(QKeySequence::Undo);
-    QAction* redo = doc->undoStack()->createRedoAction(this, tr("&Redo"));
+    QAction* redo = m_doc->undoStack()->createRedoAction(this, tr("&Redo"));
     redo->setObjectName(QStringLiteral("redo"));
     redo->setShortcut(QKeySequence::Redo);
     edit->addAction(undo);
     edit->addAction(redo);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QAction* fit = view->addAction(tr("&Fit all plots"), m_plots, &PlotsWidget::fitAll);
+    fit->setObjectName(QStringLiteral("viewFit"));
+    fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+    QAction* db = view->addAction(tr("Waterbed in &dB"));
+    db->setObjectName(QStringLiteral("viewWaterbedDb"));
+    db->setCheckable(true);
+    connect(db, &QAction::toggled, m_plots, &PlotsWidget::setWaterbedDb);
+    view->addSeparator();
+    QAction* snap =
+        view->addAction(tr("&Snapshot as B (A/B compare)"), m_plots, &PlotsWidget::takeSnapshot);
+    snap->setObjectName(QStringLiteral("viewSnapshot"));
+    snap->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
+    snap->setStatusTip(tr("Keep the current design's curves, drawn dashed, to compare with"));
+    QAction* clear = view->addAction(tr("&Clear snapshot"), m_plots, &PlotsWidget::clearSnapshot);
+    clear->setObjectName(QStringLiteral("viewClearSnapshot"));
+    view->addSeparator();
+    QAction* diagram = m_diagramDock->toggleViewAction();
+    diagram->setObjectName(QStringLiteral("viewDiagram"));
+    diagram->setText(tr("&Loop diagram (O Fig. 1 / 7)"));
+    diagram->setShortcut(QKeySequence(Qt::Key_F6));
+    view->addAction(diagram);
+    m_presentationAction = view->addAction(tr("&Presentation mode"));
+    m_presentationAction->setObjectName(QStringLiteral("viewPresentation"));
+    m_presentationAction->setCheckable(true);
+    m_presentationAction->setShortcut(QKeySequence(Qt::Key_F5));
+    m_presentationAction->setStatusTip(tr("Larger fonts and lines for a projector"));
+    connect(m_presentationAction, &QAction::toggled, this, &MainWindow::setPresentation);
 
     QMenu* presets = menuBar()->addMenu(tr("&Presets"));
     for (const PresetInfo& info : presetList()) {
@@ -63,26 +168,56 @@ MainWindow::MainWindow(DesignDocument* doc, QWidget* parent) : QMainWindow(paren
     }
     presets->setToolTipsVisible(true);
 
-    m_stability = new QLabel();
-    m_stability->setObjectName(QStringLiteral("stabilityStatus"));
-    m_robust = new QLabel();
-    m_robust->setObjectName(QStringLiteral("robustStatus"));
-    m_warnings = new QLabel();
-    m_warnings->setObjectName(QStringLiteral("warningsStatus"));
-    statusBar()->addPermanentWidget(m_warnings, 1);
-    statusBar()->addPermanentWidget(m_robust);
-    statusBar()->addPermanentWidget(m_stability);
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About Waterbed"), this, [this] {
+        QMessageBox::about(
+            this, tr("About Waterbed"),
+            tr("<b>Waterbed %1</b><p>Local loop shaping with narrow-band disturbance observers: "
+               "Q-filter design (direct and multi-Q Diophantine designs, alpha/beta, detuning, "
+               "fixed zeros, cascaded IIR), the waterbed effect, robust stability and the "
+               "adaptive DOB.</p>")
+                .arg(QCoreApplication::applicationVersion()));
+    });
+}
 
-    // The window keeps edits within a frame: metrics and loop analysis run on a worker thread.
-    doc->setAsyncAnalysis(true);
-    connect(doc, &DesignDocument::analysisChanged, this, &MainWindow::updateStatus);
-    connect(doc, &DesignDocument::error, this, &MainWindow::showError);
-    updateStatus();
+void MainWindow::setPresentation(bool on) {
+    if (on == m_presentation) {
+        return;
+    }
+    m_presentation = on;
+    if (m_presentationAction && m_presentationAction->isChecked() != on) {
+        m_presentationAction->setChecked(on);
+    }
+    QFont f = m_normalFont;
+    if (on) {
+        f.setPointSizeF(f.pointSizeF() * 1.5);
+    }
+    setFont(f);  // propagates to every child widget without an own font
+    m_plots->setPresentation(on);
+    for (PlotView* v : findChildren<PlotView*>()) {
+        v->setPresentation(on);
+    }
+}
+
+void MainWindow::showExportDialog() {
+    ExportDialog dialog(m_doc, this);
+    dialog.exec();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (m_files->maybeSave()) {
+        event->accept();
+    } else {
+        event->ignore();
+    }
 }
 
 void MainWindow::updateStatus() {
     const LoopAnalysis& a = m_doc->analysis();
     const Metrics& mt = m_doc->metrics();
+    if (m_doc->analysisPending()) {
+        return;  // the worker's result follows within a frame or two
+    }
     const bool ok = a.stable && mt.qStable;
     m_stability->setText(ok ? tr("Closed loop stable (max pole radius %1)")
                                   .arg(QString::number(a.maxPoleRadius, 'f', 4))
@@ -103,9 +238,6 @@ void MainWindow::updateStatus() {
     m_warnings->setText(w.isEmpty() ? QString()
                                     : tr("Warning: %1").arg(w.join(QStringLiteral("; "))));
     m_warnings->setToolTip(w.join(QLatin1Char('\n')));
-    const Project& p = m_doc->project();
-    setWindowTitle(
-        tr("%1 — Waterbed").arg(p.name.empty() ? tr("Untitled") : QString::fromStdString(p.name)));
 }
 
 void MainWindow::showError(const QString& message) {

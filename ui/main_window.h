@@ -1,17 +1,25 @@
 #pragma once
 /// @file
-/// The design window: design panel on the left, live plots on the right, stability, robust
-/// margin and warnings in the status bar; Edit (undo/redo) and Presets menus.
+/// The main window: a "Design" tab (design panel and z-plane editor on the left, the live plots
+/// on the right) and a "Simulation" tab; the loop diagram for teaching in a dock below; stability,
+/// robust margin and warnings in the status bar; File (New, Open, recent, Save, Save As, Export),
+/// Edit (undo/redo), View (fit, waterbed in dB, A/B snapshot, presentation mode) and Presets menus.
 
 #include <QMainWindow>
 
+class QDockWidget;
 class QLabel;
+class QTabWidget;
 
 namespace waterbed::ui {
 
+class BlockDiagram;
 class DesignDocument;
 class DesignPanel;
+class FileController;
 class PlotsWidget;
+class SimulationTab;
+class ZPlaneEditor;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -21,16 +29,41 @@ public:
 
     QSize sizeHint() const override { return {1400, 900}; }
 
+    FileController* files() const { return m_files; }
+    PlotsWidget* plots() const { return m_plots; }
+    QTabWidget* tabs() const { return m_tabs; }
+    SimulationTab* simulation() const { return m_simulation; }
+
+    /// Presentation mode: larger fonts and lines everywhere (View menu, F5).
+    void setPresentation(bool on);
+    bool presentation() const { return m_presentation; }
+
+    /// Shows the Export dialog (File > Export coefficients).
+    void showExportDialog();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
 private:
+    void buildMenus();
     void updateStatus();
     void showError(const QString& message);
 
     DesignDocument* m_doc;
+    FileController* m_files;
+    QTabWidget* m_tabs;
     DesignPanel* m_panel;
+    ZPlaneEditor* m_zplane;
     PlotsWidget* m_plots;
+    SimulationTab* m_simulation;
+    BlockDiagram* m_diagram;
+    QDockWidget* m_diagramDock;
     QLabel* m_stability;
     QLabel* m_robust;
     QLabel* m_warnings;
+    QAction* m_presentationAction = nullptr;
+    bool m_presentation = false;
+    QFont m_normalFont;
 };
 
 }  // namespace waterbed::ui

@@ -1,13 +1,26 @@
 #include "ui/plot_helper.h"
 
 #include <QAreaSeries>
+#include <QBuffer>
 #include <QChart>
+#include <QClipboard>
+#include <QContextMenuEvent>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QGraphicsLayout>
+#include <QGuiApplication>
 #include <QLegend>
 #include <QLineSeries>
 #include <QLogValueAxis>
+#include <QMenu>
+#include <QMessageBox>
+#include <QMouseEvent>
+#include <QPainter>
 #include <QPen>
+#include <QSaveFile>
+#include <QSvgGenerator>
 #include <QValueAxis>
+#include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -146,7 +159,339 @@ PlotView::PlotView(const QString& title, const QString& valueTitle, FrequencySca
         }
     });
     setRenderHint(QPainter::Antialiasing);
-    setMinimumSize(280, 200);
+    setMinimumSize(240, 180);
+    setMouseTracking(true);
+    setDragMode(QGraphicsView::NoDrag);
+    setRubberBand(QChartView::NoRubberBand);
+    setToolTip(
+        tr("Wheel: zoom frequency (Shift: values, Ctrl: both) · drag: pan · "
+           "double-click: fit · right-click: save image"));
+    applyPalette();
+}
+
+double PlotView::toKey(double hz) const {
+    return m_scale == FrequencyScale::Log ? std::log10(std::max(hz, 1e-300)) : hz;
+}
+
+double PlotView::fromKey(double key) const {
+    return m_scale == FrequencyScale::Log ? std::pow(10.0, key) : key;
+}
+
+void PlotView::applyRanges() {
+    m_x->setRange(m_xLo, m_xHi);
+}
+
+void PlotView::fit() {
+    m_zoomed = false;
+    setFrequencyRange(m_autoX.lo, m_autoX.hi);
+    setValueRange(m_autoY.lo, m_autoY.hi, Side::Left);
+    if (m_y2) {
+        setValueRange(m_autoY2.lo, m_autoY2.hi, Side::Right);
+    }
+    emit columnsChanged();
+}
+
+void PlotView::zoom(double factor, QPointF at, Qt::Orientations orientations) {
+    const QRectF area = chart()->plotArea();
+    if (area.width() < 1 || area.height() < 1 || !(factor > 0) || !std::isfinite(factor)) {
+        return;
+    }
+    const QPointF p = chart()->mapFromScene(mapToScene(at.toPoint()));
+    m_zoomed = true;
+    if (orientations & Qt::Horizontal) {
+        const double fx = std::clamp((p.x() - area.left()) / area.width(), 0.0, 1.0);
+        const double k0 = toKey(m_xLo), k1 = toKey(m_xHi);
+        const double k = k0 + fx * (k1 - k0);
+        double n0 = k - (k - k0) * factor, n1 = k + (k1 - k) * factor;
+        // No zooming in below a millionth of the span of the automatic range.
+        const double minSpan = 1e-6 * std::max(toKey(m_autoX.hi) - toKey(m_autoX.lo), 1e-12);
+        if (n1 - n0 >= minSpan) {
+            m_xLo = fromKey(n0);
+            m_xHi = fromKey(n1);
+            applyRanges();
+        }
+    }
+    if (orientations & Qt::Vertical) {
+        const double fy = std::clamp((area.bottom() - p.y()) / area.height(), 0.0, 1.0);
+        for (QValueAxis* a : {m_y, m_y2}) {
+            if (!a) {
+                continue;
+            }
+            const double v = a->min() + fy * (a->max() - a->min());
+            const double lo = v - (v - a->min()) * factor, hi = v + (a->max() - v) * factor;
+            if (hi - lo > 1e-9 && std::isfinite(lo) && std::isfinite(hi)) {
+                a->setTickInterval(niceStep(hi - lo, 5));
+                a->setRange(lo, hi);
+            }
+        }
+    }
+    if (m_scale == FrequencyScale::Linear) {
+        static_cast<QValueAxis*>(m_x)->setTickInterval(niceStep(m_xHi - m_xLo, 6));
+    }
+    emit columnsChanged();
+}
+
+void PlotView::pan(QPointF delta) {
+    const QRectF area = chart()->plotArea();
+    if (area.width() < 1 || area.height() < 1) {
+        return;
+    }
+    m_zoomed = true;
+    const double dk = -delta.x() / area.width() * (toKey(m_xHi) - toKey(m_xLo));
+    m_xLo = fromKey(toKey(m_xLo) + dk);
+    m_xHi = fromKey(toKey(m_xHi) + dk);
+    applyRanges();
+    for (QValueAxis* a : {m_y, m_y2}) {
+        if (a) {
+            const double dv = delta.y() / area.height() * (a->max() - a->min());
+            a->setRange(a->min() + dv, a->max() + dv);
+        }
+    }
+    emit columnsChanged();
+}
+
+QString PlotView::hoverText(QPointF at) const {
+    const QRectF area = chart()->plotArea();
+    const QPointF p = chart()->mapFromScene(mapToScene(at.toPoint()));
+    if (!area.contains(p) || area.width() < 1) {
+        return {};
+    }
+    const double fx = (p.x() - area.left()) / area.width();
+    const double hz = fromKey(toKey(m_xLo) + fx * (toKey(m_xHi) - toKey(m_xLo)));
+    QStringList lines{tr("f = %1 Hz").arg(QString::number(hz, 'g', 5))};
+    for (QAbstractSeries* a : chart()->series()) {
+        auto* s = qobject_cast<QLineSeries*>(a);
+        if (!s || !s->isVisible() || s->name().isEmpty() || s->count() < 2) {
+            continue;
+        }
+        const QList<QPointF> pts = s->points();
+        const auto it = std::lower_bound(pts.begin(), pts.end(), hz,
+                                         [](const QPointF& q, double x) { return q.x() < x; });
+        if (it == pts.begin() || it == pts.end()) {
+            continue;
+        }
+        const QPointF b = *it, a0 = *(it - 1);
+        const double t = b.x() > a0.x() ? (hz - a0.x()) / (b.x() - a0.x()) : 0.0;
+        const double y = a0.y() + t * (b.y() - a0.y());
+        lines << QStringLiteral("%1: %2").arg(s->name(), QString::number(y, 'g', 5));
+    }
+    return lines.join(QLatin1Char('\n'));
+}
+
+void PlotView::wheelEvent(QWheelEvent* event) {
+    const double steps = event->angleDelta().y() / 120.0;
+    if (steps == 0) {
+        event->ignore();
+        return;
+    }
+    Qt::Orientations o = Qt::Horizontal;
+    if (event->modifiers() & Qt::ShiftModifier) {
+        o = Qt::Vertical;
+    }
+    if (event->modifiers() & Qt::ControlModifier) {
+        o = Qt::Horizontal | Qt::Vertical;
+    }
+    zoom(std::pow(0.8, steps), event->position(), o);
+    event->accept();
+}
+
+void PlotView::mousePressEvent(QMouseEvent* event) {
+    if (event->button() == Qt::LeftButton) {
+        m_panning = true;
+        m_lastPan = event->position();
+        setCursor(Qt::ClosedHandCursor);
+        event->accept();
+        return;
+    }
+    QChartView::mousePressEvent(event);
+}
+
+void PlotView::mouseMoveEvent(QMouseEvent* event) {
+    if (m_panning) {
+        pan(event->position() - m_lastPan);
+        m_lastPan = event->position();
+    }
+    m_hover = event->position();
+    viewport()->update();
+    event->accept();
+}
+
+void PlotView::mouseReleaseEvent(QMouseEvent* event) {
+    if (event->button() == Qt::LeftButton && m_panning) {
+        m_panning = false;
+        unsetCursor();
+        event->accept();
+        return;
+    }
+    QChartView::mouseReleaseEvent(event);
+}
+
+void PlotView::mouseDoubleClickEvent(QMouseEvent* event) {
+    fit();
+    event->accept();
+}
+
+void PlotView::leaveEvent(QEvent* event) {
+    m_hover = QPointF(-1, -1);
+    viewport()->update();
+    QChartView::leaveEvent(event);
+}
+
+void PlotView::contextMenuEvent(QContextMenuEvent* event) {
+    QMenu menu(this);
+    menu.addAction(tr("Fit"), this, &PlotView::fit);
+    menu.addSeparator();
+    const auto save = [this](const QString& filter, const QString& suffix) {
+        QString path = QFileDialog::getSaveFileName(
+            this, tr("Save plot"), chart()->title() + QLatin1Char('.') + suffix, filter);
+        if (path.isEmpty()) {
+            return;
+        }
+        if (QFileInfo(path).suffix().isEmpty()) {
+            path += QLatin1Char('.') + suffix;
+        }
+        QString error;
+        if (!saveImage(path, &error)) {
+            QMessageBox::warning(this, tr("Save plot"), error);
+        }
+    };
+    menu.addAction(tr("Save image as PNG…"), this,
+                   [save] { save(tr("PNG image (*.png)"), QStringLiteral("png")); });
+    menu.addAction(tr("Save image as SVG…"), this,
+                   [save] { save(tr("SVG image (*.svg)"), QStringLiteral("svg")); });
+    menu.addAction(tr("Copy image"), this,
+                   [this] { QGuiApplication::clipboard()->setPixmap(grab()); });
+    menu.exec(event->globalPos());
+}
+
+void PlotView::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::PaletteChange || event->type() == QEvent::FontChange) {
+        applyPalette();
+    }
+    QChartView::changeEvent(event);
+}
+
+void PlotView::drawForeground(QPainter* painter, const QRectF& rect) {
+    QChartView::drawForeground(painter, rect);
+    if (m_hover.x() < 0 || m_panning) {
+        return;
+    }
+    const QString text = hoverText(m_hover);
+    if (text.isEmpty()) {
+        return;
+    }
+    painter->save();
+    const QRectF area = chart()->mapToScene(chart()->plotArea()).boundingRect();
+    const QPointF at = mapToScene(m_hover.toPoint());
+    QPen cross(palette().color(QPalette::Text));
+    cross.setStyle(Qt::DotLine);
+    painter->setPen(cross);
+    painter->drawLine(QPointF(at.x(), area.top()), QPointF(at.x(), area.bottom()));
+    const QFontMetricsF fm(font());
+    QRectF box = fm.boundingRect(QRectF(0, 0, 1000, 1000), Qt::AlignLeft, text);
+    box.adjust(-4, -3, 4, 3);
+    // Top corner of the plot area away from the cursor.
+    const bool left = at.x() > area.center().x();
+    box.moveTopLeft(
+        QPointF(left ? area.left() + 6 : area.right() - box.width() - 6, area.top() + 6));
+    QColor bg = palette().color(QPalette::ToolTipBase);
+    bg.setAlphaF(0.9f);
+    painter->setPen(palette().color(QPalette::Mid));
+    painter->setBrush(bg);
+    painter->drawRoundedRect(box, 3, 3);
+    painter->setPen(palette().color(QPalette::ToolTipText));
+    painter->drawText(box.adjusted(4, 3, -4, -3), Qt::AlignLeft | Qt::AlignTop, text);
+    painter->restore();
+}
+
+bool PlotView::saveImage(const QString& path, QString* error) {
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    const QPointF hover = m_hover;
+    m_hover = QPointF(-1, -1);  // no crosshair in the file
+    bool ok = false;
+    if (suffix == QLatin1String("png")) {
+        ok = grab().save(&buffer, "PNG");
+    } else if (suffix == QLatin1String("svg")) {
+        QSvgGenerator svg;
+        svg.setOutputDevice(&buffer);
+        svg.setSize(size());
+        svg.setViewBox(QRect(QPoint(0, 0), size()));
+        svg.setTitle(chart()->title());
+        svg.setDescription(tr("Waterbed plot"));
+        QPainter painter(&svg);
+        render(&painter);
+        ok = painter.end();
+    } else {
+        m_hover = hover;
+        if (error) {
+            *error = tr("%1: unknown image type '%2': use .png or .svg").arg(path, suffix);
+        }
+        return false;
+    }
+    m_hover = hover;
+    QSaveFile file(path);
+    if (!ok || !file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() ||
+        !file.commit()) {
+        if (error) {
+            *error = tr("%1: could not write the image (%2)").arg(path, file.errorString());
+        }
+        return false;
+    }
+    return true;
+}
+
+void PlotView::applyPalette() {
+    const QPalette pal = palette();
+    QChart* c = chart();
+    c->setBackgroundBrush(pal.color(QPalette::Base));
+    c->setPlotAreaBackgroundVisible(false);
+    c->setTitleBrush(pal.color(QPalette::Text));
+    c->legend()->setLabelColor(pal.color(QPalette::Text));
+    QColor grid = pal.color(QPalette::Text);
+    grid.setAlphaF(0.15f);
+    QColor minor = grid;
+    minor.setAlphaF(0.06f);
+    for (QAbstractAxis* a : c->axes()) {
+        a->setLabelsColor(pal.color(QPalette::Text));
+        a->setTitleBrush(pal.color(QPalette::Text));
+        a->setLinePenColor(pal.color(QPalette::Mid));
+        a->setGridLineColor(grid);
+        a->setMinorGridLineColor(minor);
+    }
+    applyStyle();
+}
+
+void PlotView::applyStyle() {
+    QChart* c = chart();
+    QFont base = font();
+    if (m_presentation) {
+        base.setPointSizeF(base.pointSizeF() * 1.6);
+    }
+    QFont title = base;
+    title.setBold(true);
+    c->setTitleFont(title);
+    c->legend()->setFont(base);
+    for (QAbstractAxis* a : c->axes()) {
+        a->setLabelsFont(base);
+        a->setTitleFont(base);
+    }
+    for (QAbstractSeries* s : c->series()) {
+        if (auto* l = qobject_cast<QLineSeries*>(s)) {
+            QPen pen = l->pen();
+            pen.setWidthF(m_presentation ? 2.5 : 1.0);
+            l->setPen(pen);
+        }
+    }
+}
+
+void PlotView::setPresentation(bool on) {
+    if (m_presentation != on) {
+        m_presentation = on;
+        applyStyle();
+    }
 }
 
 QValueAxis* PlotView::addRightAxis(const QString& title) {
@@ -157,6 +502,7 @@ QValueAxis* PlotView::addRightAxis(const QString& title) {
         m_y2->setGridLineVisible(false);
         m_y2->setTickType(QValueAxis::TicksDynamic);
         chart()->addAxis(m_y2, Qt::AlignRight);
+        applyPalette();
     }
     return m_y2;
 }
@@ -172,7 +518,7 @@ QLineSeries* PlotView::addSeries(const QString& name, const QColor& color, Qt::P
     QPen pen(color);
     // Width 1: the raster engine's fast cosmetic stroker. Wider pens go through QStroker and
     // cost about 8 ms per frame for the design window's ~10 curves (bench-ui).
-    pen.setWidthF(1.0);
+    pen.setWidthF(m_presentation ? 2.5 : 1.0);
     pen.setStyle(style);
     s->setPen(pen);
     chart()->addSeries(s);  // the chart owns the series
@@ -223,11 +569,14 @@ void PlotView::setFrequencyRange(double loHz, double hiHz) {
         hiHz = std::max(hiHz, loHz * 10.0);
     } else {
         hiHz = std::max(hiHz, loHz + 1e-9);
-        auto* x = static_cast<QValueAxis*>(m_x);
-        x->setTickAnchor(0.0);
-        x->setTickInterval(niceStep(hiHz - loHz, 6));
+        if (!m_zoomed) {
+            auto* x = static_cast<QValueAxis*>(m_x);
+            x->setTickAnchor(0.0);
+            x->setTickInterval(niceStep(hiHz - loHz, 6));
+        }
     }
-    if (m_xLo != loHz || m_xHi != hiHz) {
+    m_autoX = {loHz, hiHz};
+    if (!m_zoomed && (m_xLo != loHz || m_xHi != hiHz)) {
         m_xLo = loHz;
         m_xHi = hiHz;
         m_x->setRange(loHz, hiHz);
@@ -235,8 +584,9 @@ void PlotView::setFrequencyRange(double loHz, double hiHz) {
 }
 
 void PlotView::setValueRange(double lo, double hi, Side side) {
+    (side == Side::Right ? m_autoY2 : m_autoY) = {lo, hi};
     QValueAxis* a = valueAxis(side);
-    if (a && (a->min() != lo || a->max() != hi)) {
+    if (a && !m_zoomed && (a->min() != lo || a->max() != hi)) {
         a->setTickAnchor(0.0);
         a->setTickInterval(niceStep(hi - lo, 5));
         a->setRange(lo, hi);

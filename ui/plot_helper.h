@@ -12,6 +12,9 @@
 #include <vector>
 
 class QAbstractAxis;
+class QContextMenuEvent;
+class QMouseEvent;
+class QWheelEvent;
 class QAreaSeries;
 class QLineSeries;
 class QValueAxis;
@@ -38,6 +41,13 @@ double niceStep(double span, int intervals);
 std::pair<double, double> niceRange(const std::vector<double>& y, double floor, double ceiling,
                                     double step);
 
+/// A chart view with the interaction every plot of the window shares:
+/// - hover: a crosshair and the frequency with each curve's value there;
+/// - wheel: zoom the frequency axis around the cursor (Shift: the value axes, Ctrl: both);
+///   left-drag pans; double-click or "Fit" returns to the automatic ranges;
+/// - context menu: Fit, Save image as PNG / SVG, Copy image.
+/// While the user's zoom is active, setFrequencyRange / setValueRange only record the automatic
+/// ranges that Fit returns to.
 class PlotView : public QChartView {
     Q_OBJECT
 public:
@@ -77,9 +87,57 @@ public:
     /// Pixel columns of the plot area used for decimation (0 before the first layout).
     int columns() const { return m_columns; }
 
+    bool isZoomed() const { return m_zoomed; }
+    /// Back to the automatic ranges.
+    void fit();
+    /// Zooms by `factor` (< 1 zooms in) around the widget pixel `at`, along `orientations`
+    /// (Horizontal: the frequency axis; Vertical: the value axes).
+    void zoom(double factor, QPointF at, Qt::Orientations orientations);
+    /// Shifts the view by a widget-pixel distance (as a drag by `delta` does).
+    void pan(QPointF delta);
+    /// The hover readout at widget pixel `at` (empty outside the plot area).
+    QString hoverText(QPointF at) const;
+
+    /// Writes the chart as PNG or SVG (by the suffix of `path`), atomically.
+    /// Returns false with a message in `error` if the suffix is neither or writing fails.
+    bool saveImage(const QString& path, QString* error = nullptr);
+
+    /// Presentation mode: larger fonts and wider lines for a projector.
+    void setPresentation(bool on);
+    bool presentation() const { return m_presentation; }
+
 signals:
-    /// The plot area changed width: data set with setData should be set again.
+    /// The plot area changed width or the user zoomed: data set with setData should be set again
+    /// (decimation follows the visible range and pixel columns).
     void columnsChanged();
+
+protected:
+    void wheelEvent(QWheelEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
+    void changeEvent(QEvent* event) override;
+    void drawForeground(QPainter* painter, const QRectF& rect) override;
+
+private:
+    void applyRanges();
+    void applyPalette();
+    void applyStyle();
+    double toKey(double hz) const;
+    double fromKey(double key) const;
+
+    struct Range {
+        double lo = 0, hi = 1;
+    };
+    Range m_autoX, m_autoY, m_autoY2;
+    bool m_zoomed = false;
+    bool m_presentation = false;
+    bool m_panning = false;
+    QPointF m_lastPan;
+    QPointF m_hover{-1, -1};
 
 private:
     FrequencyScale m_scale;

@@ -1,11 +1,17 @@
 #include "ui/plots_widget.h"
 
 #include <QAreaSeries>
+#include <QCheckBox>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QScatterSeries>
+#include <QShowEvent>
+#include <QSignalBlocker>
+#include <QValueAxis>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -32,6 +38,7 @@ const QColor kOrange(0xff, 0x7f, 0x0e);
 const QColor kGreen(0x2c, 0xa0, 0x2c);
 const QColor kRed(0xd6, 0x27, 0x28);
 const QColor kGrey(0x7f, 0x7f, 0x7f);
+const QColor kPurple(0x94, 0x67, 0xbd);  // snapshot "B"
 
 QString num(double v, int precision = 4) {
     return QString::number(v, 'g', precision);
@@ -46,12 +53,15 @@ PlotsWidget::PlotsWidget(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     m_qPlot->addRightAxis(tr("Phase (deg)"));
     m_qMag = m_qPlot->addSeries(tr("|Q|"), kBlue);
     m_qPhase = m_qPlot->addSeries(tr("phase Q"), kOrange, Qt::DashLine, PlotView::Side::Right);
+    m_bQMag = m_qPlot->addSeries(tr("B: |Q|"), kPurple, Qt::DashLine);
 
     m_sPlot = new PlotView(tr("Sensitivity"), tr("Magnitude (dB)"), Scale::Log);
     m_sPlot->setObjectName(QStringLiteral("sensitivityPlot"));
     m_s0 = m_sPlot->addSeries(tr("|S_o| baseline"), kGrey, Qt::DashLine);
     m_s = m_sPlot->addSeries(tr("|S| with DOB"), kBlue);
     m_om = m_sPlot->addSeries(tr("|1 - z^-m Q|"), kRed);
+    m_bS = m_sPlot->addSeries(tr("B: |S|"), kPurple, Qt::DashLine);
+    m_bOm = m_sPlot->addSeries(tr("B: |1 - z^-m Q|"), kPurple, Qt::DotLine);
 
     // Linear frequency: the Bode integral is over w, so equal areas mean equal integrals.
     m_wPlot = new PlotView(tr("Waterbed"), tr("ln |1 - z^-m Q|"), Scale::Linear);
@@ -61,22 +71,46 @@ PlotsWidget::PlotsWidget(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     m_amplification = m_wPlot->addArea(tr("amplification"), kRed);
     m_zero = m_wPlot->addSeries(QString(), kGrey, Qt::DotLine);
     m_lnOm = m_wPlot->addSeries(tr("ln |1 - z^-m Q|"), kRed);
+    m_bLnOm = m_wPlot->addSeries(tr("B: ln |1 - z^-m Q|"), kPurple, Qt::DashLine);
     m_wPlot->chart()->legend()->markers(m_zero).constFirst()->setVisible(false);
 
     m_rPlot = new PlotView(tr("Robust stability"), tr("Magnitude (dB)"), Scale::Log);
     m_rPlot->setObjectName(QStringLiteral("robustPlot"));
     m_rQ = m_rPlot->addSeries(tr("|Q|"), kBlue);
     m_rBound = m_rPlot->addSeries(tr("bound |1 + PC| / |P Phat^-1 - 1|"), kGreen, Qt::DashLine);
+    m_bRQ = m_rPlot->addSeries(tr("B: |Q|"), kPurple, Qt::DotLine);
+    // Y Cor. 6: the loop is robustly stable while |Q| stays below the bound; the marker is where
+    // it comes closest.
+    m_worst = new QScatterSeries();
+    m_worst->setName(tr("worst margin"));
+    m_worst->setMarkerShape(QScatterSeries::MarkerShapeCircle);
+    m_worst->setMarkerSize(9);
+    m_worst->setColor(kRed);
+    m_worst->setBorderColor(kRed);
+    m_rPlot->chart()->addSeries(m_worst);
+    m_worst->attachAxis(m_rPlot->frequencyAxis());
+    m_worst->attachAxis(m_rPlot->valueAxis());
+    for (QLineSeries* b : {m_bQMag, m_bS, m_bOm, m_bLnOm, m_bRQ}) {
+        b->setVisible(false);
+    }
 
     m_readout = new QLabel();
     m_readout->setObjectName(QStringLiteral("waterbedReadout"));
     m_readout->setWordWrap(true);
     m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_dbBox = new QCheckBox(tr("dB"));
+    m_dbBox->setObjectName(QStringLiteral("waterbedDb"));
+    m_dbBox->setToolTip(
+        tr("Show the waterbed plot in dB instead of ln (the Bode integral's unit)"));
+    connect(m_dbBox, &QCheckBox::toggled, this, &PlotsWidget::setWaterbedDb);
     auto* waterbed = new QWidget();
     auto* wLayout = new QVBoxLayout(waterbed);
     wLayout->setContentsMargins(0, 0, 0, 0);
     wLayout->addWidget(m_wPlot, 1);
-    wLayout->addWidget(m_readout);
+    auto* readoutRow = new QHBoxLayout();
+    readoutRow->addWidget(m_readout, 1);
+    readoutRow->addWidget(m_dbBox, 0, Qt::AlignTop);
+    wLayout->addLayout(readoutRow);
 
     auto* grid = new QGridLayout(this);
     grid->setContentsMargins(0, 0, 0, 0);
@@ -106,8 +140,106 @@ void PlotsWidget::scheduleRefresh() {
     }
 }
 
+QList<PlotView*> PlotsWidget::plots() const {
+    return {m_qPlot, m_sPlot, m_wPlot, m_rPlot};
+}
+
+void PlotsWidget::fitAll() {
+    for (PlotView* v : plots()) {
+        v->fit();
+    }
+}
+
+void PlotsWidget::setPresentation(bool on) {
+    m_presentation = on;
+    for (PlotView* v : plots()) {
+        v->setPresentation(on);
+    }
+    QFont f = font();
+    if (on) {
+        f.setPointSizeF(f.pointSizeF() * 1.6);
+    }
+    m_readout->setFont(f);
+    highlight(m_highlight);  // pen widths depend on both
+}
+
+void PlotsWidget::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    if (m_stale) {
+        refresh();
+    }
+}
+
+void PlotsWidget::takeSnapshot() {
+    m_snapshot = m_doc->responses();
+    for (QLineSeries* b : {m_bQMag, m_bS, m_bOm, m_bLnOm, m_bRQ}) {
+        b->setVisible(true);
+    }
+    refresh();
+}
+
+void PlotsWidget::clearSnapshot() {
+    m_snapshot.reset();
+    for (QLineSeries* b : {m_bQMag, m_bS, m_bOm, m_bLnOm, m_bRQ}) {
+        b->setVisible(false);
+        b->clear();
+    }
+}
+
+void PlotsWidget::setWaterbedDb(bool db) {
+    if (db == m_waterbedDb) {
+        return;
+    }
+    m_waterbedDb = db;
+    {
+        const QSignalBlocker block(m_dbBox);
+        m_dbBox->setChecked(db);
+    }
+    m_wPlot->valueAxis()->setTitleText(db ? tr("|1 - z^-m Q| (dB)") : tr("ln |1 - z^-m Q|"));
+    m_lnOm->setName(db ? tr("|1 - z^-m Q| (dB)") : tr("ln |1 - z^-m Q|"));
+    m_wPlot->fit();
+    refresh();
+}
+
+QList<QLineSeries*> PlotsWidget::curvesOf(const QString& id) const {
+    if (id == QLatin1String("Q")) {
+        return {m_qMag, m_rQ};
+    }
+    if (id == QLatin1String("S")) {
+        return {m_s};
+    }
+    if (id == QLatin1String("S0")) {
+        return {m_s0};
+    }
+    if (id == QLatin1String("OneMinusZmQ")) {
+        return {m_om, m_lnOm};
+    }
+    if (id == QLatin1String("Bound")) {
+        return {m_rBound};
+    }
+    return {};
+}
+
+void PlotsWidget::highlight(const QString& curveId) {
+    const double normal = m_presentation ? 2.5 : 1.0;
+    for (const QString& id : {QStringLiteral("Q"), QStringLiteral("S"), QStringLiteral("S0"),
+                              QStringLiteral("OneMinusZmQ"), QStringLiteral("Bound")}) {
+        for (QLineSeries* s : curvesOf(id)) {
+            QPen pen = s->pen();
+            pen.setWidthF(id == curveId ? normal * 3.0 : normal);
+            s->setPen(pen);
+        }
+    }
+    m_highlight = curveId;
+}
+
 void PlotsWidget::refresh() {
     m_refreshPending = false;
+    if (!isVisible()) {
+        m_stale = true;
+        return;
+    }
+    m_stale = false;
     const Responses& r = m_doc->responses();
     const std::vector<double>& hz = r.hz;
     if (hz.empty()) {
@@ -124,6 +256,9 @@ void PlotsWidget::refresh() {
     const auto [pLo, pHi] = niceRange(r.qDeg, -kPhaseLimit, kPhaseLimit, 45.0);
     m_qPlot->setValueRange(pLo, pHi, PlotView::Side::Right);
     m_qPlot->setData(m_qPhase, hz, r.qDeg, -kPhaseLimit, kPhaseLimit);
+    if (m_snapshot) {
+        m_qPlot->setData(m_bQMag, m_snapshot->hz, m_snapshot->qDb, kDbLo, kDbHi);
+    }
 
     std::vector<double> all = r.s0Db;
     all.insert(all.end(), r.sDb.begin(), r.sDb.end());
@@ -134,16 +269,29 @@ void PlotsWidget::refresh() {
     m_sPlot->setData(m_s0, hz, r.s0Db, kDbLo, kDbHi);
     m_sPlot->setData(m_s, hz, r.sDb, kDbLo, kDbHi);
     m_sPlot->setData(m_om, hz, r.omDb, kDbLo, kDbHi);
+    if (m_snapshot) {
+        m_sPlot->setData(m_bS, m_snapshot->hz, m_snapshot->sDb, kDbLo, kDbHi);
+        m_sPlot->setData(m_bOm, m_snapshot->hz, m_snapshot->omDb, kDbLo, kDbHi);
+    }
 
+    // ln or dB: one factor.
+    const double unit = m_waterbedDb ? 1.0 : kLn10Over20;
     std::vector<double> ln(r.omDb.size());
     std::transform(r.omDb.begin(), r.omDb.end(), ln.begin(),
-                   [](double db) { return db * kLn10Over20; });
-    // The notch floor would squash the amplification the waterbed effect is about: stop at -4.
-    const auto [wLo, wHi] = niceRange(ln, -4.0, 4.0, 0.5);
+                   [unit](double db) { return db * unit; });
+    // The notch floor would squash the amplification the waterbed effect is about: stop at
+    // -4 (ln) / -35 dB.
+    const auto [wLo, wHi] =
+        m_waterbedDb ? niceRange(ln, -35.0, 35.0, 5.0) : niceRange(ln, -4.0, 4.0, 0.5);
     m_wPlot->setFrequencyRange(0.0, fHi);
     m_wPlot->setValueRange(wLo, wHi);
-    const QList<QPointF> curve =
-        m_wPlot->setData(m_lnOm, hz, ln, kDbLo * kLn10Over20, kDbHi * kLn10Over20);
+    const QList<QPointF> curve = m_wPlot->setData(m_lnOm, hz, ln, kDbLo * unit, kDbHi * unit);
+    if (m_snapshot) {
+        std::vector<double> b(m_snapshot->omDb.size());
+        std::transform(m_snapshot->omDb.begin(), m_snapshot->omDb.end(), b.begin(),
+                       [unit](double db) { return db * unit; });
+        m_wPlot->setData(m_bLnOm, m_snapshot->hz, b, kDbLo * unit, kDbHi * unit);
+    }
     m_wPlot->setData(m_zero, {0.0, fHi}, {0.0, 0.0}, wLo, wHi);
     // The areas are bounded by the drawn curve itself and the zero line.
     PlotView::setAreaToBase(m_amplification, curve, 0.0, true);
@@ -158,10 +306,28 @@ void PlotsWidget::refresh() {
     m_rPlot->setValueRange(rLo, rHi);
     m_rPlot->setData(m_rQ, hz, r.qDb, kDbLo, kDbHi);
     m_rPlot->setData(m_rBound, hz, r.boundDb, kDbLo, kDbHi);
+    if (m_snapshot) {
+        m_rPlot->setData(m_bRQ, m_snapshot->hz, m_snapshot->qDb, kDbLo, kDbHi);
+    }
 }
 
 void PlotsWidget::refreshReadout() {
     const Metrics& mt = m_doc->metrics();
+    const LoopAnalysis& a = m_doc->analysis();
+    // The worst robust-stability margin on the |Q| curve (the analysis refines the frequency
+    // beyond the plot grid; |Q| there is interpolated from the plotted responses).
+    const Responses& r = m_doc->responses();
+    const double hzWorst = a.robustMargin.hz;
+    if (!r.hz.empty() && std::isfinite(hzWorst) && hzWorst > 0) {
+        const auto it = std::lower_bound(r.hz.begin(), r.hz.end(), hzWorst);
+        const std::size_t i = std::min<std::size_t>(it - r.hz.begin(), r.hz.size() - 1);
+        const double qDb = std::clamp(r.qDb[i], kDbLo, kDbHi);
+        m_worst->replace(QList<QPointF>{QPointF(hzWorst, qDb)});
+        m_worst->setName(
+            tr("worst margin %1 at %2 Hz").arg(num(a.robustMargin.value, 3), num(hzWorst, 4)));
+    } else {
+        m_worst->clear();
+    }
     QStringList bands;
     const std::vector<double>& bandHz = m_doc->project().design.bandsHz;
     for (std::size_t i = 0; i < mt.bandAttenuationDb.size() && i < bandHz.size(); ++i) {

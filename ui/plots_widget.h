@@ -5,10 +5,15 @@
 /// once and only its points are replaced on every change.
 
 #include <QWidget>
+#include <optional>
+
+#include "core/analysis.h"
 
 class QAreaSeries;
+class QCheckBox;
 class QLabel;
 class QLineSeries;
+class QScatterSeries;
 
 namespace waterbed::ui {
 
@@ -20,16 +25,51 @@ class PlotsWidget : public QWidget {
 public:
     explicit PlotsWidget(DesignDocument* doc, QWidget* parent = nullptr);
 
-    /// Redraws every plot from the document's current responses.
+    /// Redraws every plot from the document's current responses. While the widget is hidden
+    /// (another tab is shown) it only notes that the plots are stale; showing it redraws.
     void refresh();
-    /// Rewrites the waterbed readouts from the document's metrics.
+    /// Rewrites the waterbed readouts and the worst-margin marker from the document's metrics
+    /// and loop analysis.
     void refreshReadout();
+
+    /// A/B compare: the current responses become "B", drawn dashed on every plot until cleared.
+    void takeSnapshot();
+    void clearSnapshot();
+    bool hasSnapshot() const { return m_snapshot.has_value(); }
+
+    /// The waterbed plot in ln (the Bode integral's unit, default) or dB.
+    void setWaterbedDb(bool db);
+    bool waterbedDb() const { return m_waterbedDb; }
+
+    /// Emphasizes the curves named by `curveId` (see BlockDiagram: "Q", "S", "S0",
+    /// "OneMinusZmQ", "Bound"); an empty id returns every curve to normal.
+    void highlight(const QString& curveId);
+
+    QList<PlotView*> plots() const;
+    void fitAll();
+    void setPresentation(bool on);
+
+protected:
+    void showEvent(QShowEvent* event) override;
 
 private:
     void scheduleRefresh();
+    QList<QLineSeries*> curvesOf(const QString& curveId) const;
 
     DesignDocument* m_doc;
     bool m_refreshPending = false;
+    bool m_stale = false;
+    bool m_waterbedDb = false;
+    bool m_presentation = false;
+    QString m_highlight;
+    std::optional<Responses> m_snapshot;
+    QLineSeries* m_bQMag;
+    QLineSeries* m_bS;
+    QLineSeries* m_bOm;
+    QLineSeries* m_bLnOm;
+    QLineSeries* m_bRQ;
+    QScatterSeries* m_worst;
+    QCheckBox* m_dbBox;
     PlotView* m_qPlot;
     PlotView* m_sPlot;
     PlotView* m_wPlot;

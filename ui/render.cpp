@@ -16,7 +16,7 @@ QImage renderDesignWindow(const Project& project, const QSize& size) {
     window.show();
     // Let the layouts settle and the charts lay out their axes before grabbing.
     QApplication::processEvents();
-    doc.recomputeNow();
+    doc.waitForAnalysis();
     QApplication::processEvents();
     QImage image = window.grab().toImage();
     window.close();
