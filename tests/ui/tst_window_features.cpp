@@ -380,6 +380,17 @@ void TestWindowFeatures::fixedZeroTable() {
     QCOMPARE(m_doc->project().design.fixedZeros[0].value, 0.7);
     QTRY_COMPARE(table->item(0, 1)->data(Qt::EditRole).toDouble(), 0.7);
 
+    // While a fixed zero exists the multi-Q method is refused (Y eq. 15 is direct only): the
+    // combo snaps back and the status bar names the field.
+    const int undoCount = m_doc->undoStack()->count();
+    method->setCurrentIndex(method->findData(static_cast<int>(waterbed::Method::MultiQ)));
+    settle();
+    QVERIFY(m_doc->project().design.method == waterbed::Method::Direct);
+    QCOMPARE(m_doc->undoStack()->count(), undoCount);
+    QTRY_COMPARE(method->currentData().toInt(), static_cast<int>(waterbed::Method::Direct));
+    QVERIFY2(m_dut->statusBar()->currentMessage().contains(QStringLiteral("design.fixedZeros")),
+             qPrintable(m_dut->statusBar()->currentMessage()));
+
     QTest::mouseClick(remove, Qt::LeftButton);
     settle();
     QVERIFY(m_doc->project().design.fixedZeros.empty());
@@ -551,13 +562,18 @@ void TestWindowFeatures::zoomPanFit() {
     QCOMPARE(xRange(v).second, hi1);
     QVERIFY(v->isZoomed());
 
-    // Drag to the right by 100 px: the view moves to lower frequencies, same span.
+    // Drag right by 100 px and down by 30 px: the view moves to lower frequencies (same span)
+    // and to higher values.
+    const double yLo1 = v->valueAxis()->min(), yHi1 = v->valueAxis()->max();
     const QPoint c = plotCentre(v);
     sendMouse(v->viewport(), QEvent::MouseButtonPress, c, Qt::LeftButton, Qt::LeftButton);
-    sendMouse(v->viewport(), QEvent::MouseMove, c + QPoint(50, 0), Qt::NoButton, Qt::LeftButton);
-    sendMouse(v->viewport(), QEvent::MouseMove, c + QPoint(100, 0), Qt::NoButton, Qt::LeftButton);
-    sendMouse(v->viewport(), QEvent::MouseButtonRelease, c + QPoint(100, 0), Qt::LeftButton,
+    sendMouse(v->viewport(), QEvent::MouseMove, c + QPoint(50, 10), Qt::NoButton, Qt::LeftButton);
+    sendMouse(v->viewport(), QEvent::MouseMove, c + QPoint(100, 30), Qt::NoButton, Qt::LeftButton);
+    sendMouse(v->viewport(), QEvent::MouseButtonRelease, c + QPoint(100, 30), Qt::LeftButton,
               Qt::NoButton);
+    const double dv = 30.0 / v->chart()->plotArea().height() * (yHi1 - yLo1);
+    QVERIFY(std::abs(v->valueAxis()->min() - (yLo1 + dv)) < 1e-9 * (yHi1 - yLo1));
+    QVERIFY(std::abs(v->valueAxis()->max() - (yHi1 + dv)) < 1e-9 * (yHi1 - yLo1));
     const auto [lo2, hi2] = xRange(v);
     QVERIFY(lo2 < lo1 && hi2 < hi1);
     QVERIFY(std::abs(std::log10(hi2 / lo2) - span1) < 1e-9);
@@ -571,6 +587,15 @@ void TestWindowFeatures::zoomPanFit() {
     QVERIFY(!v->isZoomed());
     QCOMPARE(xRange(v).first, lo0);
     QCOMPARE(xRange(v).second, hi0);
+    // ... and the value axis to the automatic range of the edited design (PlotsWidget: the
+    // three sensitivity curves, -80..40 dB, 10 dB steps).
+    const waterbed::Responses& r = m_doc->responses();
+    std::vector<double> all = r.s0Db;
+    all.insert(all.end(), r.sDb.begin(), r.sDb.end());
+    all.insert(all.end(), r.omDb.begin(), r.omDb.end());
+    const auto [yLoFit, yHiFit] = waterbed::ui::niceRange(all, -80.0, 40.0, 10.0);
+    QCOMPARE(v->valueAxis()->min(), yLoFit);
+    QCOMPARE(v->valueAxis()->max(), yHiFit);
 
     // View > Fit all plots: every plot back to automatic.
     for (PlotView* p : m_dut->plots()->plots()) {
