@@ -208,11 +208,18 @@ void DesignDocument::reset(DocumentState state) {
 }
 
 void DesignDocument::beginGesture() {
+    const bool was = m_gesture != 0;
     m_gesture = ++m_gestureCount;
+    if (!was) {
+        emit gestureChanged(true);
+    }
 }
 
 void DesignDocument::endGesture() {
-    m_gesture = 0;
+    if (m_gesture != 0) {
+        m_gesture = 0;
+        emit gestureChanged(false);
+    }
 }
 
 void DesignDocument::applyState(const DocumentState& state) {

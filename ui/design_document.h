@@ -114,6 +114,7 @@ public:
     /// of the same quantity merge into one undo step.
     void beginGesture();
     void endGesture();
+    bool inGesture() const { return m_gesture != 0; }
 
 signals:
     /// built() and responses() now describe project(). Emitted at most once per event-loop turn.
@@ -127,6 +128,8 @@ signals:
     void scenarioChanged();
     /// reset() replaced the whole state (a file was opened, New, recovery).
     void wasReset();
+    /// A gesture began (true) or ended (false).
+    void gestureChanged(bool active);
 
 private:
     friend class EditCommand;

@@ -296,6 +296,11 @@ DesignPanel::DesignPanel(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     connect(m_k0, &QDoubleSpinBox::valueChanged, this, [this](double k) { m_doc->setK0(k); });
     connect(m_eta, &QDoubleSpinBox::valueChanged, this, [this](double e) { m_doc->setEta(e); });
     connect(m_etaOn, &QCheckBox::toggled, this, [this](bool on) {
+        // The first time on: a middle value, not the spin box's minimum (no visible effect).
+        if (on && m_eta->value() <= m_eta->minimum()) {
+            const QSignalBlocker b(m_eta);
+            m_eta->setValue(0.5);
+        }
         m_doc->setEta(on ? std::optional<double>(m_eta->value()) : std::nullopt);
     });
     connect(m_zeros, &QTableWidget::cellChanged, this, &DesignPanel::onFixedZeroEdited);

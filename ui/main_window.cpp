@@ -134,6 +134,7 @@ void MainWindow::buildMenus() {
     db->setObjectName(QStringLiteral("viewWaterbedDb"));
     db->setCheckable(true);
     connect(db, &QAction::toggled, m_plots, &PlotsWidget::setWaterbedDb);
+    connect(m_plots, &PlotsWidget::waterbedDbChanged, db, &QAction::setChecked);
     view->addSeparator();
     QAction* snap =
         view->addAction(tr("&Snapshot as B (A/B compare)"), m_plots, &PlotsWidget::takeSnapshot);

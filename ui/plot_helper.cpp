@@ -1,5 +1,6 @@
 #include "ui/plot_helper.h"
 
+#include <QApplication>
 #include <QAreaSeries>
 #include <QBuffer>
 #include <QChart>
@@ -466,7 +467,9 @@ void PlotView::applyPalette() {
 
 void PlotView::applyStyle() {
     QChart* c = chart();
-    QFont base = font();
+    // The application's font, not the inherited one: a window that enlarges its own font for a
+    // presentation must not scale the charts twice.
+    QFont base = QApplication::font(this);
     if (m_presentation) {
         base.setPointSizeF(base.pointSizeF() * 1.6);
     }
@@ -483,6 +486,16 @@ void PlotView::applyStyle() {
             QPen pen = l->pen();
             pen.setWidthF(m_presentation ? 2.5 : 1.0);
             l->setPen(pen);
+        }
+    }
+}
+
+void PlotView::setDraft(bool on) {
+    if (on != m_draft) {
+        m_draft = on;
+        setRenderHint(QPainter::Antialiasing, !on);
+        if (!on) {
+            viewport()->update();  // the final frame in full quality
         }
     }
 }

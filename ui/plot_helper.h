@@ -102,6 +102,11 @@ public:
     /// Returns false with a message in `error` if the suffix is neither or writing fails.
     bool saveImage(const QString& path, QString* error = nullptr);
 
+    /// Draft rendering (no antialiasing) while a drag or slider sweep is under way: it halves the
+    /// time per frame (bench-ui); the frame after the gesture is drawn in full quality.
+    void setDraft(bool on);
+    bool draft() const { return m_draft; }
+
     /// Presentation mode: larger fonts and wider lines for a projector.
     void setPresentation(bool on);
     bool presentation() const { return m_presentation; }
@@ -135,6 +140,7 @@ private:
     Range m_autoX, m_autoY, m_autoY2;
     bool m_zoomed = false;
     bool m_presentation = false;
+    bool m_draft = false;
     bool m_panning = false;
     QPointF m_lastPan;
     QPointF m_hover{-1, -1};

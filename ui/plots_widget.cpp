@@ -11,9 +11,9 @@
 #include <QScatterSeries>
 #include <QShowEvent>
 #include <QSignalBlocker>
-#include <QValueAxis>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -125,6 +125,12 @@ PlotsWidget::PlotsWidget(DesignDocument* doc, QWidget* parent) : QWidget(parent)
         connect(v, &PlotView::columnsChanged, this, &PlotsWidget::scheduleRefresh);
     }
     connect(m_doc, &DesignDocument::analysisChanged, this, &PlotsWidget::refreshReadout);
+    // Draft quality while the mouse is dragging or a slider sweeps; full quality after.
+    connect(m_doc, &DesignDocument::gestureChanged, this, [this](bool active) {
+        for (PlotView* v : plots()) {
+            v->setDraft(active);
+        }
+    });
     refresh();
     refreshReadout();
 }
@@ -155,11 +161,6 @@ void PlotsWidget::setPresentation(bool on) {
     for (PlotView* v : plots()) {
         v->setPresentation(on);
     }
-    QFont f = font();
-    if (on) {
-        f.setPointSizeF(f.pointSizeF() * 1.6);
-    }
-    m_readout->setFont(f);
     highlight(m_highlight);  // pen widths depend on both
 }
 
@@ -191,6 +192,7 @@ void PlotsWidget::setWaterbedDb(bool db) {
         return;
     }
     m_waterbedDb = db;
+    emit waterbedDbChanged(db);
     {
         const QSignalBlocker block(m_dbBox);
         m_dbBox->setChecked(db);

@@ -49,6 +49,9 @@ public:
     void fitAll();
     void setPresentation(bool on);
 
+signals:
+    void waterbedDbChanged(bool db);
+
 protected:
     void showEvent(QShowEvent* event) override;
 

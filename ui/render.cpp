@@ -4,6 +4,7 @@
 #include <QPixmap>
 
 #include "ui/design_document.h"
+#include "ui/file_controller.h"
 #include "ui/main_window.h"
 #include "ui/simulation_tab.h"
 
@@ -12,6 +13,8 @@ namespace waterbed::ui {
 QImage renderDesignWindow(const Project& project, const QSize& size) {
     DesignDocument doc(project);
     MainWindow window(&doc);
+    window.files()->setInteractive(false);  // headless: never a dialog
+    window.files()->setAutosaveInterval(0);
     window.resize(size);
     window.show();
     // Let the layouts settle and the charts lay out their axes before grabbing.

@@ -5,18 +5,20 @@
 #include <QChartView>
 #include <QElapsedTimer>
 #include <QEvent>
+#include <QMouseEvent>
 #include <QSlider>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <string>
 
 #include "core/errors.h"
 #include "core/presets.h"
 #include "ui/design_document.h"
+#include "ui/file_controller.h"
 #include "ui/main_window.h"
+#include "ui/zplane_editor.h"
 
 namespace waterbed::ui {
 
@@ -112,6 +114,10 @@ UiBenchResult runUiBench(const UiBenchOptions& o) {
     }
     DesignDocument doc(benchProject(o.bands));
     MainWindow window(&doc);
+    // A benchmark's edits are not work to keep: no dialogs, no autosave, no recovery file.
+    window.files()->setInteractive(false);
+    window.files()->setAutosaveInterval(0);
+    window.files()->setUnsavedChangesHandler([] { return FileController::UnsavedAnswer::Discard; });
     window.resize(o.size);
     window.show();
     QApplication::processEvents();
@@ -147,20 +153,47 @@ UiBenchResult runUiBench(const UiBenchOptions& o) {
         counter.reset();
         const Clock::time_point t0 = Clock::now();
         slider->setValue(target == slider->value() ? target + 1 : target);
-        if (qEnvironmentVariableIsSet("WATERBED_BENCH_TRACE")) {
-            const double edit =
-                std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-            while (doc.recomputePending()) {
-                QApplication::processEvents();
-            }
-            const double rec = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-            const double total = awaitRepaint(doc, counter, t0);
-            std::fprintf(stderr, "edit %.2f  +recompute %.2f  +paint %.2f\n", edit, rec, total);
-        }
         sliderMs.push_back(awaitRepaint(doc, counter, t0));
         recomputeMs.push_back(doc.lastRecomputeMs());
     }
     slider->setSliderDown(false);
+
+    // Drag the middle band's marker along the unit circle, back and forth over +-15 degrees,
+    // with real mouse events (press, K moves with the left button held, release).
+    if (auto* z = window.findChild<ZPlaneEditor*>(QStringLiteral("zPlane")); z && z->isVisible()) {
+        const std::vector<double>& bands = doc.project().design.bandsHz;
+        const double fs = doc.project().design.fs;
+        const double f0 = bands[bands.size() / 2];
+        const double w0 = 2.0 * 3.14159265358979323846 * f0 / fs;
+        const auto at = [&](double w) { return z->toWidget(std::polar(1.0, w)); };
+        const QPointF start = at(w0);
+        QMouseEvent press(QEvent::MouseButtonPress, start, z->mapToGlobal(start), Qt::LeftButton,
+                          Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(z, &press);
+        QApplication::processEvents();
+        const double span = 15.0 * 3.14159265358979323846 / 180.0;
+        for (int k = 0; k < o.steps; ++k) {
+            const int phase = k % 60;
+            const double t = (phase < 30 ? phase : 60 - phase) / 30.0;  // 0 .. 1 .. 0
+            const double w =
+                std::clamp(w0 + span * (t - 0.5) * 2.0 * (w0 < 0.3 ? 0.2 : 1.0), 0.01, 3.13);
+            const QPointF p = at(w + 1e-4 * (k % 2));  // never the same pixel twice in a row
+            counter.reset();
+            const Clock::time_point t0 = Clock::now();
+            QMouseEvent move(QEvent::MouseMove, p, z->mapToGlobal(p), Qt::NoButton, Qt::LeftButton,
+                             Qt::NoModifier);
+            QApplication::sendEvent(z, &move);
+            if (!doc.recomputePending()) {
+                continue;  // the move did not change the band (same rounded frequency)
+            }
+            dragMs.push_back(awaitRepaint(doc, counter, t0));
+            recomputeMs.push_back(doc.lastRecomputeMs());
+        }
+        QMouseEvent release(QEvent::MouseButtonRelease, start, z->mapToGlobal(start),
+                            Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(z, &release);
+        QApplication::processEvents();
+    }
 
     r.slider = latencyStats(sliderMs);
     r.drag = latencyStats(dragMs);
