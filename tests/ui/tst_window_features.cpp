@@ -528,12 +528,7 @@ void TestWindowFeatures::waterbedDbCheckboxAndActionAgree() {
 
     QTest::mouseClick(box, Qt::LeftButton);
     QVERIFY(m_dut->plots()->waterbedDb());
-    if (!action->isChecked()) {
-        QSKIP(
-            "bug: the waterbed 'dB' check box does not update View > Waterbed in dB "
-            "(MainWindow never listens to the PlotsWidget's state); the next trigger of the "
-            "action then does nothing");
-    }
+    QVERIFY(action->isChecked());  // the check box and the View action agree
     action->trigger();
     QVERIFY(!m_dut->plots()->waterbedDb());
     QVERIFY(!box->isChecked());
@@ -817,16 +812,8 @@ void TestWindowFeatures::presentationScalesPlotFontsOnce() {
                                .arg(legendRatio)
                                .arg(readoutRatio);
     QVERIFY2(axisRatio > 1.3 && legendRatio > 1.3 && readoutRatio > 1.3, qPrintable(ratios));
-    if (axisRatio > 1.7 || legendRatio > 1.7 || readoutRatio > 1.7) {
-        QSKIP(qPrintable(
-            QStringLiteral("bug: presentation mode scales the plot fonts twice (%1): "
-                           "MainWindow::setPresentation sets the window font x1.5, which the "
-                           "PlotViews and the readout inherit, and PlotView::applyStyle / "
-                           "PlotsWidget::setPresentation multiply that inherited font by 1.6 "
-                           "again; at 1400x900 the Q and sensitivity tick labels are elided "
-                           "to '...'")
-                .arg(ratios)));
-    }
+    // Scaled once (x1.5 window, x1.6 charts), not twice.
+    QVERIFY2(axisRatio < 1.7 && legendRatio < 1.7 && readoutRatio < 1.7, qPrintable(ratios));
     m_dut->setPresentation(false);
     QCoreApplication::processEvents();
     QCOMPARE(q->frequencyAxis()->labelsFont().pointSizeF(), axis0);
