@@ -25,7 +25,10 @@ namespace {
 QString helpText(const QCommandLineParser& parser) {
     QString text = parser.helpText();
     const qsizetype nl = text.indexOf(QLatin1Char('\n'));
-    text.replace(0, nl, QStringLiteral("Usage: waterbed [--help | --version] <command> [options]"));
+    text.replace(0, nl,
+                 QStringLiteral("Usage: waterbed [--help | --version] <command> [options]\n"
+                                "       waterbed [FILE.json]   (the design window; no FILE: "
+                                "the wafer-stage preset)"));
     text += QStringLiteral("\nCommands:\n");
     qsizetype width = 0;
     for (const waterbed::app::Command& c : waterbed::app::commands()) {

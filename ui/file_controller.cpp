@@ -87,6 +87,10 @@ FileController::FileController(DesignDocument* doc, QWidget* dialogParent, QObje
     m_save = makeAction(tr("&Save"), "fileSave", QKeySequence::Save, tr("Save the project"));
     m_saveAs = makeAction(tr("Save &As…"), "fileSaveAs", QKeySequence::SaveAs,
                           tr("Save the project under a new name"));
+    // Qt's generic key bindings (no desktop theme, offscreen) define no Save As key.
+    if (m_saveAs->shortcut().isEmpty()) {
+        m_saveAs->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+    }
     connect(m_new, &QAction::triggered, this, &FileController::newDocument);
     connect(m_open, &QAction::triggered, this, &FileController::open);
     connect(m_save, &QAction::triggered, this, &FileController::save);

@@ -79,8 +79,8 @@ PlotsWidget::PlotsWidget(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     m_rQ = m_rPlot->addSeries(tr("|Q|"), kBlue);
     m_rBound = m_rPlot->addSeries(tr("bound |1 + PC| / |P Phat^-1 - 1|"), kGreen, Qt::DashLine);
     m_bRQ = m_rPlot->addSeries(tr("B: |Q|"), kPurple, Qt::DotLine);
-    // Y Cor. 6: the loop is robustly stable while |Q| stays below the bound; the marker is where
-    // it comes closest.
+    // Y sec. 3 (after eq. 10): the loop is robustly stable while |Q| stays below the bound; the
+    // marker is where it comes closest.
     m_worst = new QScatterSeries();
     m_worst->setName(tr("worst margin"));
     m_worst->setMarkerShape(QScatterSeries::MarkerShapeCircle);
