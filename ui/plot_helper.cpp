@@ -45,12 +45,12 @@ QList<QPointF> decimateColumns(const QList<QPointF>& points, double keyLo, doubl
     const auto key = [logKey](double x) { return logKey ? std::log(std::max(x, 1e-300)) : x; };
     const double k0 = key(keyLo);
     const double span = key(keyHi) - k0;
-    if (columns < 1 || !(span > 0) || points.size() <= 4 * static_cast<qsizetype>(columns)) {
+    if (columns < 1 || !(span > 0) || points.size() <= 2 * static_cast<qsizetype>(columns)) {
         return points;
     }
     const double scale = columns / span;
     QList<QPointF> out;
-    out.reserve(4 * static_cast<qsizetype>(columns) + 8);
+    out.reserve(2 * static_cast<qsizetype>(columns) + 8);
     qsizetype i = 0;
     const qsizetype n = points.size();
     while (i < n) {
@@ -71,14 +71,18 @@ QList<QPointF> decimateColumns(const QList<QPointF>& points, double keyLo, doubl
                 hi = k;
             }
         }
-        // First, min and max in index order, last; each index once.
-        qsizetype picks[4] = {i, std::min(lo, hi), std::max(lo, hi), j - 1};
-        qsizetype previous = -1;
-        for (const qsizetype k : picks) {
-            if (k != previous) {
-                out.append(points[k]);
-                previous = k;
-            }
+        // Min and max in index order (each once); the very first and last points are kept so
+        // the curve spans the same frequencies.
+        const qsizetype first = std::min(lo, hi), second = std::max(lo, hi);
+        if (i == 0 && first != 0) {
+            out.append(points[0]);
+        }
+        out.append(points[first]);
+        if (second != first) {
+            out.append(points[second]);
+        }
+        if (j == n && second != n - 1) {
+            out.append(points[n - 1]);
         }
         i = j;
     }
@@ -532,6 +536,9 @@ QLineSeries* PlotView::addSeries(const QString& name, const QColor& color, Qt::P
     // Width 1: the raster engine's fast cosmetic stroker. Wider pens go through QStroker and
     // cost about 8 ms per frame for the design window's ~10 curves (bench-ui).
     pen.setWidthF(m_presentation ? 2.5 : 1.0);
+    // Cosmetic: width in device pixels, drawn by the raster engine's cosmetic stroker (dashes
+    // included) instead of being stroked into polygons.
+    pen.setCosmetic(true);
     pen.setStyle(style);
     s->setPen(pen);
     chart()->addSeries(s);  // the chart owns the series

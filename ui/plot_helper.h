@@ -26,10 +26,10 @@ QList<QPointF> clampedPoints(const std::vector<double>& x, const std::vector<dou
                              double hi);
 
 /// Keeps, of each run of consecutive points falling into one of `columns` equal pixel columns
-/// of `key(x)` over [keyLo, keyHi], the first, the lowest, the highest and the last point, in
-/// their original order. The polyline drawn from the result covers exactly the same pixels'
-/// vertical extent as the full one (every column's min and max survive), with at most four
-/// points per column. Points outside the range are kept as they are.
+/// of `key(x)` over [keyLo, keyHi], the lowest and the highest point, in their original order
+/// (plus the very first and last point of the curve). The polyline drawn from the result covers
+/// the same vertical extent in every pixel column as the full one (every column's min and max
+/// survive), with at most two points per column. Points outside the range are kept as they are.
 QList<QPointF> decimateColumns(const QList<QPointF>& points, double keyLo, double keyHi,
                                int columns, bool logKey);
 

@@ -98,6 +98,10 @@ PlotsWidget::PlotsWidget(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     m_readout->setObjectName(QStringLiteral("waterbedReadout"));
     m_readout->setWordWrap(true);
     m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    // A fixed height: a readout that grows or shrinks by a line would resize the waterbed plot,
+    // and every plot would then be laid out and redrawn a second time for the same edit.
+    m_readout->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    updateReadoutHeight();
     m_dbBox = new QCheckBox(tr("dB"));
     m_dbBox->setObjectName(QStringLiteral("waterbedDb"));
     m_dbBox->setToolTip(
@@ -162,6 +166,17 @@ void PlotsWidget::setPresentation(bool on) {
         v->setPresentation(on);
     }
     highlight(m_highlight);  // pen widths depend on both
+}
+
+void PlotsWidget::updateReadoutHeight() {
+    m_readout->setFixedHeight(3 * m_readout->fontMetrics().lineSpacing() + 4);
+}
+
+void PlotsWidget::changeEvent(QEvent* event) {
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::FontChange) {
+        updateReadoutHeight();
+    }
 }
 
 void PlotsWidget::showEvent(QShowEvent* event) {

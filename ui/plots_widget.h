@@ -54,9 +54,11 @@ signals:
 
 protected:
     void showEvent(QShowEvent* event) override;
+    void changeEvent(QEvent* event) override;
 
 private:
     void scheduleRefresh();
+    void updateReadoutHeight();
     QList<QLineSeries*> curvesOf(const QString& curveId) const;
 
     DesignDocument* m_doc;

@@ -43,7 +43,6 @@ void TestPlotHelper::decimationKeepsColumnExtents() {
     const int columns = 300;
     const QList<QPointF> out = decimateColumns(pts, lo, hi, columns, logKey);
     QVERIFY(out.size() < pts.size() / 4);
-    QVERIFY(out.size() <= 4 * columns + (pts.size() - out.size()));
 
     // Every output point is an input point, in the original order.
     qsizetype j = 0;
@@ -80,6 +79,7 @@ void TestPlotHelper::decimationKeepsColumnExtents() {
         outMax[c] = std::max(outMax[c], p.y());
     }
     QCOMPARE(outsideKept, outside);
+    QVERIFY(out.size() <= 2 * columns + outside + 2);
     for (int c = 0; c < columns; ++c) {
         QCOMPARE(outMin[c], inMin[c]);
         QCOMPARE(outMax[c], inMax[c]);
