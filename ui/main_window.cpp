@@ -94,7 +94,6 @@ MainWindow::MainWindow(DesignDocument* doc, QWidget* parent) : QMainWindow(paren
     statusBar()->addPermanentWidget(m_stability);
 
     connect(doc, &DesignDocument::analysisChanged, this, &MainWindow::updateStatus);
-    connect(doc, &DesignDocument::changed, this, &MainWindow::updateStatus);
     connect(doc, &DesignDocument::error, this, &MainWindow::showError);
     connect(m_files, &FileController::message, this, &MainWindow::showError);
     connect(m_files, &FileController::titleChanged, this, &QWidget::setWindowTitle);

@@ -6,23 +6,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-namespace {
-
-int runWaterbed(const QStringList& args, QByteArray* err = nullptr) {
-    QProcess p;
-    p.start(QStringLiteral(WATERBED_EXE), args);
-    if (!p.waitForFinished(60000)) {
-        p.kill();
-        p.waitForFinished();
-        return -1;
-    }
-    if (err) {
-        *err = p.readAllStandardError();
-    }
-    return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-}
-
-}  // namespace
+#include "run_waterbed.h"
 
 class TestRender : public QObject {
     Q_OBJECT

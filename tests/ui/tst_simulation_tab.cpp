@@ -22,6 +22,7 @@
 
 #include "core/presets.h"
 #include "core/sim/simulator.h"
+#include "run_waterbed.h"
 #include "ui/design_document.h"
 #include "ui/plot_helper.h"
 #include "ui/sim_runner.h"
@@ -53,20 +54,6 @@ sim::Scenario shortScenario(const SimulationTab& tab) {
     s.seconds = 2.0;
     s.settleSeconds = 0.5;
     return s;
-}
-
-int runWaterbed(const QStringList& args, QByteArray* err = nullptr) {
-    QProcess p;
-    p.start(QStringLiteral(WATERBED_EXE), args);
-    if (!p.waitForFinished(120000)) {
-        p.kill();
-        p.waitForFinished();
-        return -1;
-    }
-    if (err) {
-        *err = p.readAllStandardError();
-    }
-    return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
 }
 
 }  // namespace
