@@ -196,8 +196,12 @@ void TestSimulationTab::cancelMidRunDiscardsTheResult() {
     timer.start();
     QTest::mouseClick(button(*m_dut, "cancel"), Qt::LeftButton);
     const qint64 ms = timer.elapsed();
-    qInfo("cancel returned after %lld ms", static_cast<long long>(ms));
-    QVERIFY2(ms < 500, qPrintable(QString::number(ms)));
+    // Not a speed test: Cancel must return long before the run could have finished (the tab's
+    // own estimate of its length, from the measured engine speed), whatever the machine's load.
+    const double estimateMs = 1000.0 * m_dut->estimatedRunSeconds();
+    qInfo("cancel returned after %lld ms; the run was estimated at %.0f ms",
+          static_cast<long long>(ms), estimateMs);
+    QVERIFY2(ms < 0.5 * estimateMs, qPrintable(QString::number(ms)));
     QVERIFY(!m_dut->isRunning());
     QTest::qWait(300);
     QCOMPARE(finished.count(), 0);
@@ -220,10 +224,12 @@ void TestSimulationTab::closingDuringARunIsClean() {
     m_dut->run();
     QTest::qWait(100);
     QVERIFY(m_dut->isRunning());
+    const double estimateMs = 1000.0 * m_dut->estimatedRunSeconds();
     QElapsedTimer timer;
     timer.start();
     m_dut.reset();  // joins the worker
-    QVERIFY(timer.elapsed() < 500);
+    // The destructor cancels rather than waiting for the run to finish.
+    QVERIFY2(timer.elapsed() < 0.5 * estimateMs, qPrintable(QString::number(timer.elapsed())));
     QTest::qWait(100);  // nothing posted by the worker may arrive at a dead object
 }
 
