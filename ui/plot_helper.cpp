@@ -89,6 +89,61 @@ QList<QPointF> decimateColumns(const QList<QPointF>& points, double keyLo, doubl
     return out;
 }
 
+QPointF PixelMap::operator()(const QPointF& p) const {
+    const double key = logKey ? std::log10(std::max(p.x(), 1e-300)) : p.x();
+    return {(key - xLo) * sx, (p.y() - yLo) * sy};
+}
+
+QList<QPointF> simplifyCurve(const QList<QPointF>& points, const PixelMap& map,
+                             double tolerancePx) {
+    const qsizetype n = points.size();
+    if (n <= 2 || !(tolerancePx > 0)) {
+        return points;
+    }
+    std::vector<QPointF> px(static_cast<std::size_t>(n));
+    for (qsizetype i = 0; i < n; ++i) {
+        px[static_cast<std::size_t>(i)] = map(points[i]);
+    }
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    QList<QPointF> out;
+    out.append(points[0]);
+    qsizetype anchor = 0;
+    // Slopes (pixels per pixel) from the anchor that pass within the tolerance of every point
+    // strictly between the anchor and the current end.
+    double lo = -kInf, hi = kInf;
+    qsizetype i = 1;
+    while (i < n) {
+        const QPointF a = px[static_cast<std::size_t>(anchor)];
+        const QPointF q = px[static_cast<std::size_t>(i)];
+        const double dx = q.x() - a.x();
+        if (i > anchor + 1) {
+            // Can the segment anchor -> i replace the points in between?
+            const double slope = dx > 0 ? (q.y() - a.y()) / dx : kInf;
+            if (!(dx > 0) || slope < lo || slope > hi) {
+                // No: the segment ends at i - 1, which becomes the next anchor.
+                anchor = i - 1;
+                out.append(points[anchor]);
+                lo = -kInf;
+                hi = kInf;
+                continue;  // i again, now from the new anchor
+            }
+        }
+        // i is the end so far; for any later end it is a point in between.
+        if (dx > 0) {
+            lo = std::max(lo, (q.y() - tolerancePx - a.y()) / dx);
+            hi = std::min(hi, (q.y() + tolerancePx - a.y()) / dx);
+        } else if (std::abs(q.y() - a.y()) > tolerancePx) {
+            lo = kInf;  // straight above or below the anchor: no segment from it passes by
+            hi = -kInf;
+        }
+        ++i;
+    }
+    if (anchor != n - 1) {
+        out.append(points[n - 1]);
+    }
+    return out;
+}
+
 double niceStep(double span, int intervals) {
     const double raw = span / std::max(intervals, 1);
     if (!(raw > 0) || !std::isfinite(raw)) {
@@ -157,9 +212,12 @@ PlotView::PlotView(const QString& title, const QString& valueTitle, FrequencySca
     chart->addAxis(m_y, Qt::AlignLeft);
     setChart(chart);  // the view owns the chart
     connect(chart, &QChart::plotAreaChanged, this, [this](const QRectF& area) {
-        const int c = static_cast<int>(std::ceil(area.width()));
-        if (c != m_columns) {
-            m_columns = c;
+        // Decimation follows the width in pixel columns, simplification the height too.
+        const QSize size(static_cast<int>(std::ceil(area.width())),
+                         static_cast<int>(std::ceil(area.height())));
+        if (size != m_areaSize) {
+            m_areaSize = size;
+            m_columns = size.width();
             emit columnsChanged();
         }
     });
@@ -448,6 +506,12 @@ bool PlotView::saveImage(const QString& path, QString* error) {
     return true;
 }
 
+QColor mixColors(const QColor& from, const QColor& to, double t) {
+    const auto mix = [t](float a, float b) { return static_cast<float>(a + t * (b - a)); };
+    return QColor::fromRgbF(mix(from.redF(), to.redF()), mix(from.greenF(), to.greenF()),
+                            mix(from.blueF(), to.blueF()));
+}
+
 void PlotView::applyPalette() {
     const QPalette pal = palette();
     QChart* c = chart();
@@ -455,10 +519,14 @@ void PlotView::applyPalette() {
     c->setPlotAreaBackgroundVisible(false);
     c->setTitleBrush(pal.color(QPalette::Text));
     c->legend()->setLabelColor(pal.color(QPalette::Text));
-    QColor grid = pal.color(QPalette::Text);
-    grid.setAlphaF(0.15f);
-    QColor minor = grid;
-    minor.setAlphaF(0.06f);
+    // Opaque grid colours, pre-mixed with the background. A translucent pen makes the raster
+    // engine blend every line span by span, and Qt 6.4 splits each blend of more than 95 spans
+    // (any vertical grid line taller than 95 px) across QThreadPool::globalInstance() and waits
+    // for it: about 600 thread hand-offs per frame for the four plots' ~130 vertical lines, half
+    // the frame time on a 2-core machine. An opaque pen is a plain fill, with no hand-off
+    // (bench-ui at 10 bands: p50 24 -> 11 ms).
+    const QColor grid = mixColors(pal.color(QPalette::Base), pal.color(QPalette::Text), 0.15);
+    const QColor minor = mixColors(pal.color(QPalette::Base), pal.color(QPalette::Text), 0.06);
     for (QAbstractAxis* a : c->axes()) {
         a->setLabelsColor(pal.color(QPalette::Text));
         a->setTitleBrush(pal.color(QPalette::Text));
@@ -619,8 +687,31 @@ QList<QPointF> PlotView::setData(QLineSeries* series, const std::vector<double>&
     const int columns = m_columns > 1 ? std::max(m_columns, 100) : 2000;
     QList<QPointF> pts = decimateColumns(clampedPoints(x, y, lo, hi), m_xLo, m_xHi, columns,
                                          m_scale == FrequencyScale::Log);
+    // A quarter pixel is below what antialiasing shows; smooth stretches of a response shrink to
+    // a few points, which Qt Charts turns into a path and strokes again for its hit-test shape
+    // on every replace (bench-ui).
+    const bool right = m_y2 && series->attachedAxes().contains(m_y2);
+    if (const std::optional<PixelMap> map = pixelMap(right ? m_y2 : m_y)) {
+        pts = simplifyCurve(pts, *map, 0.25);
+    }
     series->replace(pts);
     return pts;
+}
+
+std::optional<PixelMap> PlotView::pixelMap(const QValueAxis* axis) const {
+    const QRectF area = chart()->plotArea();
+    const double kSpan = toKey(m_xHi) - toKey(m_xLo);
+    const double ySpan = axis ? axis->max() - axis->min() : 0.0;
+    if (area.width() < 2 || area.height() < 2 || !(kSpan > 0) || !(ySpan > 0)) {
+        return std::nullopt;
+    }
+    PixelMap map;
+    map.logKey = m_scale == FrequencyScale::Log;
+    map.xLo = toKey(m_xLo);
+    map.sx = area.width() / kSpan;
+    map.yLo = axis->min();
+    map.sy = area.height() / ySpan;
+    return map;
 }
 
 }  // namespace waterbed::ui

@@ -8,7 +8,9 @@
 #include <QColor>
 #include <QList>
 #include <QPointF>
+#include <QSize>
 #include <QString>
+#include <optional>
 #include <vector>
 
 class QAbstractAxis;
@@ -32,6 +34,25 @@ QList<QPointF> clampedPoints(const std::vector<double>& x, const std::vector<dou
 /// survive), with at most two points per column. Points outside the range are kept as they are.
 QList<QPointF> decimateColumns(const QList<QPointF>& points, double keyLo, double keyHi,
                                int columns, bool logKey);
+
+/// The affine map from data to pixels of a plot area: px = (key(x) - key(xLo)) * sx,
+/// py = (y - yLo) * sy, with key = log10 for a log frequency axis.
+struct PixelMap {
+    bool logKey = false;
+    double xLo = 0, sx = 1;
+    double yLo = 0, sy = 1;
+    QPointF operator()(const QPointF& p) const;
+};
+
+/// Drops the points of a curve (x non-decreasing) that the straight segment between the kept
+/// points on either side reproduces to within `tolerancePx` pixels vertically: every dropped
+/// point lies within `tolerancePx` of the kept polyline, measured in pixels through `map`. The
+/// kept points are a subsequence of the input, first and last included. O(n): each segment
+/// grows while one slope still passes within the tolerance of all the points it spans.
+QList<QPointF> simplifyCurve(const QList<QPointF>& points, const PixelMap& map, double tolerancePx);
+
+/// The opaque colour a fraction t of the way from `from` to `to`.
+QColor mixColors(const QColor& from, const QColor& to, double t);
 
 /// A round tick spacing (1, 2 or 5 times a power of ten) giving about `intervals` intervals.
 double niceStep(double span, int intervals);
@@ -71,9 +92,11 @@ public:
     void setFrequencyRange(double loHz, double hiHz);
     void setValueRange(double lo, double hi, Side side = Side::Left);
     /// Replaces the series' points with clamp(y, lo, hi) (clampedPoints), decimated to the
-    /// view's pixel columns (decimateColumns) over the current frequency range; call
-    /// setFrequencyRange first. Pass the limits of the quantity (e.g. the core's dB limits), not
-    /// the axis range: the chart clips to its axes. Returns the points given to the series.
+    /// view's pixel columns (decimateColumns) over the current frequency range and simplified
+    /// to within a quarter pixel (simplifyCurve) on the series' value axis; call
+    /// setFrequencyRange and setValueRange first. Pass the limits of the quantity (e.g. the core's
+    /// dB limits), not the axis range: the chart clips to its axes. Returns the points given to the
+    /// series.
     QList<QPointF> setData(QLineSeries* series, const std::vector<double>& x,
                            const std::vector<double>& y, double lo, double hi);
 
@@ -112,8 +135,8 @@ public:
     bool presentation() const { return m_presentation; }
 
 signals:
-    /// The plot area changed width or the user zoomed: data set with setData should be set again
-    /// (decimation follows the visible range and pixel columns).
+    /// The plot area changed size or the user zoomed: data set with setData should be set again
+    /// (decimation and simplification follow the visible ranges and the plot area in pixels).
     void columnsChanged();
 
 protected:
@@ -132,6 +155,8 @@ private:
     void applyPalette();
     void applyStyle();
     double toKey(double hz) const;
+    /// Data to pixels on the plot area for a series on `axis` (nullopt before the first layout).
+    std::optional<PixelMap> pixelMap(const QValueAxis* axis) const;
     double fromKey(double key) const;
 
     struct Range {
@@ -152,6 +177,7 @@ private:
     QValueAxis* m_y2 = nullptr;
     double m_xLo = 0, m_xHi = 0;
     int m_columns = 0;
+    QSize m_areaSize;
 };
 
 }  // namespace waterbed::ui

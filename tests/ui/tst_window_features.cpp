@@ -119,28 +119,6 @@ void sendWheel(QWidget* target, QPoint pos, int angle) {
     QApplication::sendEvent(target, &e);
 }
 
-/// Number of points of `a` whose x is an x of `b` and whose y is k * b's y (1e-9 relative).
-/// Fails (returns -1) on a shared x with a different value.
-qsizetype scaledCopy(const QList<QPointF>& a, const QList<QPointF>& b, double k) {
-    QHash<double, double> byX;
-    for (const QPointF& p : b) {
-        byX.insert(p.x(), p.y());
-    }
-    qsizetype n = 0;
-    for (const QPointF& p : a) {
-        const auto it = byX.constFind(p.x());
-        if (it == byX.constEnd()) {
-            continue;
-        }
-        if (std::abs(p.y() - k * it.value()) > 1e-9 * std::max(1e-6, std::abs(p.y()))) {
-            qWarning("x = %g: %.17g vs %g * %.17g", p.x(), p.y(), k, it.value());
-            return -1;
-        }
-        ++n;
-    }
-    return n;
-}
-
 /// Linear interpolation of (x, y) at `at` (x ascending).
 double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
     const auto it = std::lower_bound(x.begin(), x.end(), at);
@@ -420,20 +398,23 @@ void TestWindowFeatures::snapshotOverlaysEveryPlot() {
         {"waterbedPlot", QStringLiteral("ln |1 - z^-m Q|"), QStringLiteral("B: ln |1 - z^-m Q|")},
         {"robustPlot", QStringLiteral("|Q|"), QStringLiteral("B: |Q|")},
     };
-    QList<QList<QPointF>> before;
     for (const Pair& p : pairs) {
         QLineSeries* b = seriesOf(plot(p.plot), p.b);
         QVERIFY2(b, qPrintable(p.b));
         QVERIFY(!b->isVisible());
-        before << pointsOf(plot(p.plot), p.main);
-        QVERIFY(before.constLast().size() > 10);
+        QVERIFY(pointsOf(plot(p.plot), p.main).size() > 10);
     }
+    const waterbed::Responses snapped = m_doc->responses();
     m_dut->findChild<QAction*>(QStringLiteral("viewSnapshot"))->trigger();
     QCoreApplication::processEvents();
     QVERIFY(m_dut->plots()->hasSnapshot());
+    // B's legend entries re-lay the plots out, and the curves are simplified for the new plot
+    // areas: compare B with its curve once both are drawn for the same layout.
+    QList<QList<QPointF>> before;
     for (int i = 0; i < pairs.size(); ++i) {
         QLineSeries* b = seriesOf(plot(pairs[i].plot), pairs[i].b);
         QVERIFY(b->isVisible());
+        before << pointsOf(plot(pairs[i].plot), pairs[i].main);
         QCOMPARE(b->points(), before[i]);
         QVERIFY(b->pen().style() != Qt::SolidLine);
     }
@@ -442,17 +423,40 @@ void TestWindowFeatures::snapshotOverlaysEveryPlot() {
     alpha->setValue(0.995);
     settle();
     QCOMPARE(m_doc->project().design.alpha, 0.995);
+    // The curves moved; B still draws the snapshot, point for point at grid frequencies (the
+    // points kept may differ: a new axis range simplifies the curve differently).
+    const double toLn = std::log(10.0) / 20.0;
+    const std::vector<double> snappedLn = [&] {
+        std::vector<double> v;
+        for (const double db : snapped.omDb) {
+            v.push_back(db * toLn);
+        }
+        return v;
+    }();
+    const QList<const std::vector<double>*> snappedValues = {
+        &snapped.qDb, &snapped.sDb, &snapped.omDb, &snappedLn, &snapped.qDb};
     for (int i = 0; i < pairs.size(); ++i) {
         QVERIFY2(pointsOf(plot(pairs[i].plot), pairs[i].main) != before[i],
                  qPrintable(pairs[i].main));
-        QCOMPARE(seriesOf(plot(pairs[i].plot), pairs[i].b)->points(), before[i]);
+        const QList<QPointF> b = seriesOf(plot(pairs[i].plot), pairs[i].b)->points();
+        QVERIFY(b.size() > 10);
+        for (const QPointF& p : b) {
+            const auto it = std::lower_bound(snapped.hz.begin(), snapped.hz.end(), p.x());
+            QVERIFY(it != snapped.hz.end() && *it == p.x());
+            QCOMPARE(p.y(), (*snappedValues[i])[static_cast<std::size_t>(it - snapped.hz.begin())]);
+        }
     }
-    // B also follows the waterbed unit.
+    // B also follows the waterbed unit: each of its points is the snapshot's |1 - z^-m Q| in dB
+    // at a grid frequency.
     m_dut->plots()->setWaterbedDb(true);
     QCoreApplication::processEvents();
-    // (The dB axis labels are wider, so the decimation columns may differ: compare by x.)
-    QVERIFY(scaledCopy(seriesOf(plot("waterbedPlot"), pairs[3].b)->points(), before[3],
-                       20 / std::log(10.0)) > before[3].size() / 2);
+    const QList<QPointF> bDb = seriesOf(plot("waterbedPlot"), pairs[3].b)->points();
+    QVERIFY(bDb.size() > 10);
+    for (const QPointF& p : bDb) {
+        const auto it = std::lower_bound(snapped.hz.begin(), snapped.hz.end(), p.x());
+        QVERIFY(it != snapped.hz.end() && *it == p.x());
+        QCOMPARE(p.y(), snapped.omDb[static_cast<std::size_t>(it - snapped.hz.begin())]);
+    }
     m_dut->plots()->setWaterbedDb(false);
 
     m_dut->findChild<QAction*>(QStringLiteral("viewClearSnapshot"))->trigger();
@@ -492,13 +496,9 @@ void TestWindowFeatures::waterbedInDb() {
     QCOMPARE(curve->name(), dbName);
     QVERIFY(w->valueAxis()->titleText() != lnTitle);
     QVERIFY(w->valueAxis()->titleText().contains(QStringLiteral("dB")));
-    // The dB axis labels are wider, so the plot area (and the decimation columns) may differ by
-    // a few pixels: compare the points both curves share (same x).
-    const double k = 20.0 / std::log(10.0);
-    const qsizetype matched = scaledCopy(curve->points(), ln, k);
-    QVERIFY2(matched > ln.size() / 2,
-             qPrintable(QStringLiteral("%1 of %2").arg(matched).arg(ln.size())));
-    // And against the document: every plotted dB point is a grid point of |1 - z^-m Q|.
+    // Every plotted dB point is |1 - z^-m Q| in dB at a grid frequency (the points kept differ
+    // from the ln curve's: the dB axis has its own range, and the curve is simplified in pixels).
+    QVERIFY(curve->points().size() > 10);
     const waterbed::Responses& r = m_doc->responses();
     for (const QPointF& p : curve->points()) {
         const auto it = std::lower_bound(r.hz.begin(), r.hz.end(), p.x());
