@@ -271,7 +271,13 @@ SimulationTab::SimulationTab(DesignDocument* doc, QWidget* parent)
         inputsChanged();
     });
     connect(m_doc, &DesignDocument::changed, this, [this] {
-        refreshEditor();  // the default scenario and the order follow the design
+        // The default scenario and the order follow the design. Behind the design tab this
+        // waits for showEvent: it rebuilt the loop for every step of a drag (bench-ui).
+        if (!isVisible()) {
+            m_designChangedWhileHidden = true;
+            return;
+        }
+        refreshEditor();
         inputsChanged();
     });
     connect(m_doc, &DesignDocument::wasReset, this, [this] {
@@ -1048,6 +1054,10 @@ void SimulationTab::showRun() {
 
 void SimulationTab::showEvent(QShowEvent* event) {
     QWidget::showEvent(event);
+    if (m_designChangedWhileHidden) {
+        m_designChangedWhileHidden = false;
+        refreshEditor();
+    }
     inputsChanged();  // the settings may have changed while the tab was hidden
 }
 

@@ -172,7 +172,8 @@ private:
     QLineSeries* m_psdAfter = nullptr;
     QLineSeries* m_adapt = nullptr;
 
-    bool m_updating = false;    // refreshing the editor from the document
+    bool m_updating = false;                  // refreshing the editor from the document
+    bool m_designChangedWhileHidden = false;  // refreshEditor() due in showEvent
     bool m_committing = false;  // our own setScenario call: catch the document's error()
     QString m_lastError;
     bool m_statusIsError = false;

@@ -172,6 +172,15 @@ void TestSimulationTab::designChangeReruns() {
     m_dut->show();
     QTRY_VERIFY_WITH_TIMEOUT(m_dut->resultIsCurrent() && !m_dut->isRunning(), 30000);
     QCOMPARE(m_dut->shownRun()->project.design.alpha, 0.96);
+    // The editor, left alone while hidden, shows the design it runs once it is shown again.
+    auto* info = m_dut->findChild<QLabel*>(QStringLiteral("qInfo"));
+    QVERIFY(info);
+    QVERIFY2(info->text().contains(QStringLiteral("= 0.96,")), qPrintable(info->text()));
+    QVERIFY(m_doc->setBands({40.0, 90.0}, QStringLiteral("bands")));
+    auto* guesses = m_dut->findChild<QLineEdit*>(QStringLiteral("guesses"));
+    QVERIFY(guesses);
+    QTRY_VERIFY2(guesses->placeholderText().contains(QStringLiteral("40, 90")),
+                 qPrintable(guesses->placeholderText()));
 }
 
 void TestSimulationTab::cancelMidRunDiscardsTheResult() {
