@@ -534,6 +534,9 @@ void PlotView::applyPalette() {
         a->setGridLineColor(grid);
         a->setMinorGridLineColor(minor);
     }
+    for (const Area& a : m_areas) {
+        applyAreaBrush(a);
+    }
     applyStyle();
 }
 
@@ -562,10 +565,27 @@ void PlotView::applyStyle() {
     }
 }
 
+void PlotView::applyAreaBrush(const Area& a) {
+    // Translucent, so the grid shows through; while drafting, the same colour pre-mixed with the
+    // background: a translucent fill is blended span by span and split across the thread pool
+    // (see applyPalette), about 1 ms per frame in bench-ui.
+    constexpr double kOpacity = 0.35;
+    QColor c = a.fill;
+    if (m_draft) {
+        c = mixColors(palette().color(QPalette::Base), a.fill, kOpacity);
+    } else {
+        c.setAlphaF(static_cast<float>(kOpacity));
+    }
+    a.series->setBrush(c);
+}
+
 void PlotView::setDraft(bool on) {
     if (on != m_draft) {
         m_draft = on;
         setRenderHint(QPainter::Antialiasing, !on);
+        for (const Area& a : m_areas) {
+            applyAreaBrush(a);
+        }
         if (!on) {
             viewport()->update();  // the final frame in full quality
         }
@@ -621,10 +641,9 @@ QAreaSeries* PlotView::addArea(const QString& name, const QColor& fill) {
     area->setUpperSeries(new QLineSeries(area));
     area->setLowerSeries(new QLineSeries(area));
     area->setName(name);
-    QColor c = fill;
-    c.setAlphaF(0.35f);
-    area->setBrush(c);
     area->setPen(Qt::NoPen);
+    m_areas.append({area, fill});
+    applyAreaBrush(m_areas.constLast());
     chart()->addSeries(area);
     area->attachAxis(m_x);
     area->attachAxis(m_y);

@@ -125,8 +125,9 @@ public:
     /// Returns false with a message in `error` if the suffix is neither or writing fails.
     bool saveImage(const QString& path, QString* error = nullptr);
 
-    /// Draft rendering (no antialiasing) while a drag or slider sweep is under way: it halves the
-    /// time per frame (bench-ui); the frame after the gesture is drawn in full quality.
+    /// Draft rendering while a drag or slider sweep is under way: no antialiasing, and filled
+    /// areas opaque (pre-mixed with the background) instead of translucent. Both are expensive
+    /// in the raster engine (bench-ui); the frame after the gesture is drawn in full quality.
     void setDraft(bool on);
     bool draft() const { return m_draft; }
 
@@ -158,6 +159,13 @@ private:
     /// Data to pixels on the plot area for a series on `axis` (nullopt before the first layout).
     std::optional<PixelMap> pixelMap(const QValueAxis* axis) const;
     double fromKey(double key) const;
+
+    struct Area {
+        QAreaSeries* series;
+        QColor fill;
+    };
+    void applyAreaBrush(const Area& a);
+    QList<Area> m_areas;
 
     struct Range {
         double lo = 0, hi = 1;

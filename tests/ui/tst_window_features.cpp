@@ -6,6 +6,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QAreaSeries>
 #include <QChart>
 #include <QCheckBox>
 #include <QComboBox>
@@ -153,6 +154,7 @@ private slots:
     void saveImage();
     void worstMarginMarkerAndReadout();
     void hiddenPlotsRedrawWhenShown();
+    void draftDuringAGestureOnly();
     void presentationMode();
     void presentationScalesPlotFontsOnce();
     void filesThroughTheWindow();
@@ -935,6 +937,42 @@ void TestWindowFeatures::exportActionOpensDialog() {
     QVERIFY(found);
     QVERIFY(!text.isEmpty());
     QVERIFY(!QApplication::activeModalWidget());
+}
+
+// While a slider is held, every plot drafts (no antialiasing, opaque areas); the frame after
+// the release is full quality again.
+void TestWindowFeatures::draftDuringAGestureOnly() {
+    const auto areaAlphas = [this] {
+        QList<int> alphas;
+        for (QAbstractSeries* s : plot("waterbedPlot")->chart()->series()) {
+            if (auto* a = qobject_cast<QAreaSeries*>(s)) {
+                alphas << a->brush().color().alpha();
+            }
+        }
+        return alphas;
+    };
+    const QList<PlotView*> views = m_dut->plots()->plots();
+    QVERIFY(views.size() == 4);
+    QCOMPARE(areaAlphas().size(), 2);
+    const auto check = [&](bool draft) {
+        for (PlotView* v : views) {
+            QCOMPARE(v->draft(), draft);
+            QCOMPARE(v->renderHints().testFlag(QPainter::Antialiasing), !draft);
+        }
+        for (const int alpha : areaAlphas()) {
+            QVERIFY2(draft ? alpha == 255 : alpha < 255, qPrintable(QString::number(alpha)));
+        }
+    };
+    check(false);
+    auto* slider = m_dut->findChild<QSlider*>(QStringLiteral("alphaSlider"));
+    QVERIFY(slider);
+    slider->setSliderDown(true);
+    slider->setValue(slider->value() + 3);
+    settle();
+    check(true);
+    slider->setSliderDown(false);
+    settle();
+    check(false);
 }
 
 QTEST_MAIN(TestWindowFeatures)
