@@ -961,8 +961,62 @@ void ZPlaneEditor::nudgeSelectedBand(double steps) {
     update();
 }
 
+bool ZPlaneEditor::nudgeSelectedZero(int key, double steps) {
+    const DesignSpec& d = m_doc->project().design;
+    if (m_selZero < 0 || m_selZero >= static_cast<int>(d.fixedZeros.size())) {
+        return false;
+    }
+    const FixedZero cur = d.fixedZeros[static_cast<std::size_t>(m_selZero)];
+    const bool up = key == Qt::Key_Right || key == Qt::Key_Up;
+    const bool alongAngle = key == Qt::Key_Left || key == Qt::Key_Right;
+    FixedZero next = cur;
+    switch (cur.kind) {
+        case FixedZero::Kind::Dc:
+        case FixedZero::Kind::Nyquist:
+            return false;  // pinned at z = +-1
+        case FixedZero::Kind::Real: {
+            // Along the axis, either way round; z = 0 is no zero of B0, so it is stepped over.
+            const double step = radiusStep();
+            double v =
+                std::clamp(roundToStep(cur.value + (up ? steps : -steps) * step, step), -1.0, 1.0);
+            if (v == 0.0) {
+                v = up ? step : -step;
+            }
+            next.value = v;
+            break;
+        }
+        case FixedZero::Kind::Pair:
+            if (alongAngle) {
+                // Left / Right: the angle, in the circle's frequency steps (as a band).
+                const double step = hzStep();
+                const double nyq = d.fs / 2.0;
+                const double margin = std::min(step, nyq / 4.0);
+                next.hz = std::clamp(roundToStep(cur.hz + (up ? steps : -steps) * step, step),
+                                     margin, nyq - margin);
+            } else {
+                // Up / Down: the radius, inside the disk.
+                const double step = radiusStep();
+                next.value = std::clamp(roundToStep(cur.value + (up ? steps : -steps) * step, step),
+                                        step, 1.0);
+            }
+            break;
+    }
+    if (!(next == cur)) {
+        m_doc->setFixedZero(m_selZero, next);
+    }
+    update();
+    return true;
+}
+
 void ZPlaneEditor::keyPressEvent(QKeyEvent* e) {
     const double factor = (e->modifiers() & Qt::ShiftModifier) ? 10.0 : 1.0;
+    if (m_selZero >= 0 && (e->key() == Qt::Key_Left || e->key() == Qt::Key_Right ||
+                           e->key() == Qt::Key_Up || e->key() == Qt::Key_Down)) {
+        if (nudgeSelectedZero(e->key(), factor)) {
+            e->accept();
+            return;
+        }
+    }
     switch (e->key()) {
         case Qt::Key_Delete:
         case Qt::Key_Backspace:

@@ -11,8 +11,9 @@
 ///   well off it;
 /// - double-click on the circle adds a band, inside the disk a fixed zero; the context menu also
 ///   adds DC / Nyquist zeros and removes the item under the mouse;
-/// - click selects; Delete removes the selected band or fixed zero; Left/Right (Shift: x10) nudge
-///   the selected band by one frequency step.
+/// - click selects; Delete removes the selected band or fixed zero; the arrow keys (Shift: x10)
+///   nudge the selected band by one frequency step, a selected pair of fixed zeros in angle
+///   (Left/Right, frequency steps) or radius (Up/Down), a real zero along the axis.
 /// Hovering shows |z|, the angle and its frequency and, over an item, what it is and its values.
 /// The widget only draws and sends intent; the pole/zero geometry is cached per document change
 /// and the static background (grid, circle, labels, legend) per size and palette.
@@ -100,6 +101,8 @@ private:
     void addAt(QPointF p);
     void removeSelected();
     void nudgeSelectedBand(double steps);
+    /// Moves the selected fixed zero for an arrow key; false if it cannot move (DC, Nyquist).
+    bool nudgeSelectedZero(int key, double steps);
     /// Frequency step (Hz): a power of ten no larger than one pixel of arc on the circle.
     double hzStep() const;
     /// Radius / real-value step: a power of ten no larger than one pixel.

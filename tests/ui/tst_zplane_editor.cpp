@@ -139,6 +139,7 @@ private slots:
     void doubleClickOnCircleAddsBand();
     void hoverReadoutAndCursor();
     void arrowKeysNudgeSelectedBand();
+    void arrowKeysMoveSelectedFixedZero();
     void contextMenuAddsAndRemoves();
     void paintsMarkersAndScreenshot();
 };
@@ -457,6 +458,74 @@ void TestZPlaneEditor::arrowKeysNudgeSelectedBand() {
     const double down = doc.project().design.bandsHz[0];
     QVERIFY2(std::abs((up - down) - 10.0 * (up - 100.0)) < 1e-9, qPrintable(QString::number(down)));
     QCOMPARE(doc.undoStack()->count(), ++steps);
+}
+
+void TestZPlaneEditor::arrowKeysMoveSelectedFixedZero() {
+    DesignDocument doc(waterbed::preset("wafer-stage"));
+    QVERIFY(doc.addFixedZero({FixedZero::Kind::Pair, 0.5, 300.0}));
+    QVERIFY(doc.addFixedZero({FixedZero::Kind::Real, 0.3, 0.0}));
+    QVERIFY(doc.addFixedZero({FixedZero::Kind::Dc, 0.0, 0.0}));
+    ZPlaneEditor w(&doc);
+    showEditor(w);
+    const double fs = doc.project().design.fs;
+    const double hzPerPx = fs / (2 * kPi * scaleOf(w));
+    const double zPerPx = 1.0 / scaleOf(w);
+    const auto& zs = doc.project().design.fixedZeros;
+    int steps = doc.undoStack()->count();
+
+    // The pair: Left / Right move its angle, Up / Down its radius; each key is one undo step.
+    QTest::mouseClick(&w, Qt::LeftButton, Qt::NoModifier,
+                      px(w.toWidget(std::polar(0.5, rad(300.0, fs)))));
+    QCOMPARE(w.selectedFixedZero(), 0);
+    doc.recomputeNow();
+    const waterbed::Polynomial q0 = doc.built().loop.q.qNum();
+    QTest::keyClick(&w, Qt::Key_Right);
+    const double hz1 = zs[0].hz;
+    QVERIFY2(hz1 > 300.0 && hz1 <= 300.0 + hzPerPx, qPrintable(QString::number(hz1)));
+    QCOMPARE(zs[0].value, 0.5);
+    QCOMPARE(doc.undoStack()->count(), ++steps);
+    doc.recomputeNow();
+    QVERIFY(!(doc.built().loop.q.qNum() == q0));  // Q follows the moved zero
+    QTest::keyClick(&w, Qt::Key_Up);
+    const double r1 = zs[0].value;
+    QVERIFY2(r1 > 0.5 && r1 <= 0.5 + zPerPx, qPrintable(QString::number(r1)));
+    QCOMPARE(zs[0].hz, hz1);
+    QCOMPARE(doc.undoStack()->count(), ++steps);
+    QTest::keyClick(&w, Qt::Key_Down, Qt::ShiftModifier);
+    QVERIFY2(std::abs((r1 - zs[0].value) - 10.0 * (r1 - 0.5)) < 1e-12,
+             qPrintable(QString::number(zs[0].value)));
+    QCOMPARE(doc.undoStack()->count(), ++steps);
+    QTest::keyClick(&w, Qt::Key_Left, Qt::ShiftModifier);
+    QVERIFY2(std::abs((hz1 - zs[0].hz) - 10.0 * (hz1 - 300.0)) < 1e-9,
+             qPrintable(QString::number(zs[0].hz)));
+    QCOMPARE(doc.undoStack()->count(), ++steps);
+    // Undo walks back exactly.
+    for (int k = 0; k < 4; ++k) {
+        doc.undoStack()->undo();
+    }
+    QCOMPARE(zs[0], (FixedZero{FixedZero::Kind::Pair, 0.5, 300.0}));
+
+    // The real zero slides along the axis (index: the undone steps are still on the stack).
+    QTest::mouseClick(&w, Qt::LeftButton, Qt::NoModifier, px(w.toWidget(cplx(0.3, 0.0))));
+    QCOMPARE(w.selectedFixedZero(), 1);
+    steps = doc.undoStack()->index();
+    QTest::keyClick(&w, Qt::Key_Right);
+    const double v1 = zs[1].value;
+    QVERIFY2(v1 > 0.3 && v1 <= 0.3 + zPerPx, qPrintable(QString::number(v1)));
+    QCOMPARE(zs[1].kind, FixedZero::Kind::Real);
+    QTest::keyClick(&w, Qt::Key_Left, Qt::ShiftModifier);
+    QVERIFY2(std::abs((v1 - zs[1].value) - 10.0 * (v1 - 0.3)) < 1e-12,
+             qPrintable(QString::number(zs[1].value)));
+    QCOMPARE(doc.undoStack()->index(), steps + 2);
+
+    // DC stays at z = 1: no edit.
+    QTest::mouseClick(&w, Qt::LeftButton, Qt::NoModifier, px(w.toWidget(cplx(1.0, 0.0))));
+    QCOMPARE(w.selectedFixedZero(), 2);
+    steps = doc.undoStack()->index();
+    QTest::keyClick(&w, Qt::Key_Right);
+    QTest::keyClick(&w, Qt::Key_Up);
+    QCOMPARE(doc.undoStack()->index(), steps);
+    QCOMPARE(zs[2].kind, FixedZero::Kind::Dc);
 }
 
 void TestZPlaneEditor::contextMenuAddsAndRemoves() {
