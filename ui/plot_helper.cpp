@@ -327,7 +327,10 @@ QString PlotView::hoverText(QPointF at) const {
         if (!s || !s->isVisible() || s->name().isEmpty() || s->count() < 2) {
             continue;
         }
-        const QList<QPointF> pts = s->points();
+        // The full curve given to setData, not the decimated and simplified points drawn: the
+        // readout is the value at that frequency, not at a quarter pixel from it.
+        const auto full = m_fullData.constFind(s);
+        const QList<QPointF> pts = full != m_fullData.constEnd() ? *full : s->points();
         const auto it = std::lower_bound(pts.begin(), pts.end(), hz,
                                          [](const QPointF& q, double x) { return q.x() < x; });
         if (it == pts.begin() || it == pts.end()) {
@@ -704,8 +707,10 @@ QList<QPointF> PlotView::setData(QLineSeries* series, const std::vector<double>&
                                  const std::vector<double>& y, double lo, double hi) {
     // Before the first layout the plot area is empty: assume a wide plot.
     const int columns = m_columns > 1 ? std::max(m_columns, 100) : 2000;
-    QList<QPointF> pts = decimateColumns(clampedPoints(x, y, lo, hi), m_xLo, m_xHi, columns,
-                                         m_scale == FrequencyScale::Log);
+    const QList<QPointF> full = clampedPoints(x, y, lo, hi);
+    m_fullData.insert(series, full);
+    QList<QPointF> pts =
+        decimateColumns(full, m_xLo, m_xHi, columns, m_scale == FrequencyScale::Log);
     // A quarter pixel is below what antialiasing shows; smooth stretches of a response shrink to
     // a few points, which Qt Charts turns into a path and strokes again for its hit-test shape
     // on every replace (bench-ui).

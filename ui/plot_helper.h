@@ -6,6 +6,7 @@
 
 #include <QChartView>
 #include <QColor>
+#include <QHash>
 #include <QList>
 #include <QPointF>
 #include <QSize>
@@ -63,7 +64,8 @@ std::pair<double, double> niceRange(const std::vector<double>& y, double floor, 
                                     double step);
 
 /// A chart view with the interaction every plot of the window shares:
-/// - hover: a crosshair and the frequency with each curve's value there;
+/// - hover: a crosshair and the frequency with each curve's value there (interpolated in the
+///   full curve given to setData, not in the points drawn);
 /// - wheel: zoom the frequency axis around the cursor (Shift: the value axes, Ctrl: both);
 ///   left-drag pans; double-click or "Fit" returns to the automatic ranges;
 /// - context menu: Fit, Save image as PNG / SVG, Copy image.
@@ -166,6 +168,7 @@ private:
     };
     void applyAreaBrush(const Area& a);
     QList<Area> m_areas;
+    QHash<const QLineSeries*, QList<QPointF>> m_fullData;  // setData's curves, for the readout
 
     struct Range {
         double lo = 0, hi = 1;

@@ -649,7 +649,9 @@ void TestWindowFeatures::hoverReadout() {
     }
     const waterbed::Responses& r = m_doc->responses();
     const double expected = interpolate(r.hz, r.sDb, hz);
-    QVERIFY2(std::abs(sDb - expected) < 0.5,
+    // The readout interpolates the full response, not the simplified curve drawn: equal to
+    // the printed five digits.
+    QVERIFY2(std::abs(sDb - expected) <= 1e-4 * std::max(1.0, std::abs(expected)),
              qPrintable(QStringLiteral("%1 vs %2 dB").arg(sDb).arg(expected)));
     // Outside the plot area: nothing.
     QVERIFY(v->hoverText(QPointF(1, 1)).isEmpty());
