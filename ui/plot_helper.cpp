@@ -624,12 +624,12 @@ QLineSeries* PlotView::addSeries(const QString& name, const QColor& color, Qt::P
     auto* s = new QLineSeries();
     s->setName(name);
     QPen pen(color);
-    // Width 1: the raster engine's fast cosmetic stroker. Wider pens go through QStroker and
-    // cost about 8 ms per frame for the design window's ~10 curves (bench-ui).
+    // Width 1: the raster engine draws a pen no wider than one device pixel with its fast
+    // cosmetic stroker (dashes included); wider pens go through QStroker and cost about 8 ms per
+    // frame for the design window's ~10 curves (bench-ui). Not a cosmetic pen: its width is in
+    // logical pixels, so on a high-DPI screen the curves are as wide as the grid lines, not half.
     pen.setWidthF(m_presentation ? 2.5 : 1.0);
-    // Cosmetic: width in device pixels, drawn by the raster engine's cosmetic stroker (dashes
-    // included) instead of being stroked into polygons.
-    pen.setCosmetic(true);
+    pen.setCosmetic(false);
     pen.setStyle(style);
     s->setPen(pen);
     chart()->addSeries(s);  // the chart owns the series
@@ -711,12 +711,12 @@ QList<QPointF> PlotView::setData(QLineSeries* series, const std::vector<double>&
     m_fullData.insert(series, full);
     QList<QPointF> pts =
         decimateColumns(full, m_xLo, m_xHi, columns, m_scale == FrequencyScale::Log);
-    // A quarter pixel is below what antialiasing shows; smooth stretches of a response shrink to
-    // a few points, which Qt Charts turns into a path and strokes again for its hit-test shape
-    // on every replace (bench-ui).
+    // A quarter of a device pixel is below what antialiasing shows; smooth stretches of a response
+    // shrink to a few points, which Qt Charts turns into a path and strokes again for its hit-test
+    // shape on every replace (bench-ui).
     const bool right = m_y2 && series->attachedAxes().contains(m_y2);
     if (const std::optional<PixelMap> map = pixelMap(right ? m_y2 : m_y)) {
-        pts = simplifyCurve(pts, *map, 0.25);
+        pts = simplifyCurve(pts, *map, 0.25 / std::max(1.0, devicePixelRatioF()));
     }
     series->replace(pts);
     return pts;

@@ -155,6 +155,7 @@ private slots:
     void worstMarginMarkerAndReadout();
     void hiddenPlotsRedrawWhenShown();
     void draftDuringAGestureOnly();
+    void curvePensAreInLogicalPixels();
     void presentationMode();
     void presentationScalesPlotFontsOnce();
     void filesThroughTheWindow();
@@ -975,6 +976,19 @@ void TestWindowFeatures::draftDuringAGestureOnly() {
     slider->setSliderDown(false);
     settle();
     check(false);
+}
+
+// A cosmetic pen is one device pixel wide: on a high-DPI screen the curves would be half as wide
+// as the grid. Every curve's pen is in logical pixels, one wide (2.5 in presentation mode).
+void TestWindowFeatures::curvePensAreInLogicalPixels() {
+    for (PlotView* v : m_dut->plots()->plots()) {
+        for (QAbstractSeries* a : v->chart()->series()) {
+            if (auto* s = qobject_cast<QLineSeries*>(a); s && !s->name().isEmpty()) {
+                QVERIFY2(!s->pen().isCosmetic(), qPrintable(s->name()));
+                QCOMPARE(s->pen().widthF(), 1.0);
+            }
+        }
+    }
 }
 
 QTEST_MAIN(TestWindowFeatures)
