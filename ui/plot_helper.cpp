@@ -217,7 +217,6 @@ PlotView::PlotView(const QString& title, const QString& valueTitle, FrequencySca
                          static_cast<int>(std::ceil(area.height())));
         if (size != m_areaSize) {
             m_areaSize = size;
-            m_columns = size.width();
             emit columnsChanged();
         }
     });
@@ -706,7 +705,7 @@ void PlotView::setValueRange(double lo, double hi, Side side) {
 QList<QPointF> PlotView::setData(QLineSeries* series, const std::vector<double>& x,
                                  const std::vector<double>& y, double lo, double hi) {
     // Before the first layout the plot area is empty: assume a wide plot.
-    const int columns = m_columns > 1 ? std::max(m_columns, 100) : 2000;
+    const int columns = this->columns() > 1 ? std::max(this->columns(), 100) : 2000;
     const QList<QPointF> full = clampedPoints(x, y, lo, hi);
     m_fullData.insert(series, full);
     QList<QPointF> pts =

@@ -110,7 +110,7 @@ public:
     QAbstractAxis* frequencyAxis() const { return m_x; }
     QValueAxis* valueAxis(Side side = Side::Left) const;
     /// Pixel columns of the plot area used for decimation (0 before the first layout).
-    int columns() const { return m_columns; }
+    int columns() const { return m_areaSize.width(); }
 
     bool isZoomed() const { return m_zoomed; }
     /// Back to the automatic ranges.
@@ -187,8 +187,7 @@ private:
     QValueAxis* m_y = nullptr;
     QValueAxis* m_y2 = nullptr;
     double m_xLo = 0, m_xHi = 0;
-    int m_columns = 0;
-    QSize m_areaSize;
+    QSize m_areaSize;  // the plot area in whole pixels (empty before the first layout)
 };
 
 }  // namespace waterbed::ui

@@ -578,14 +578,17 @@ double ZPlaneEditor::radiusStep() const {
     return powerOfTenBelow(1.0 / m_scale);
 }
 
+double ZPlaneEditor::snapHz(double hz) const {
+    const double nyq = m_doc->project().design.fs / 2.0;
+    const double step = hzStep();
+    const double margin = std::min(step, nyq / 4.0);
+    return std::clamp(roundToStep(hz, step), margin, nyq - margin);
+}
+
 double ZPlaneEditor::angleToHz(std::complex<double> z) const {
     const double fs = m_doc->project().design.fs;
-    const double nyq = fs / 2.0;
-    const double step = hzStep();
     const double w = std::abs(std::arg(z));  // the lower half mirrors the upper
-    double hz = roundToStep(w * fs / (2.0 * kPi), step);
-    const double margin = std::min(step, nyq / 4.0);
-    return std::clamp(hz, margin, nyq - margin);
+    return snapHz(w * fs / (2.0 * kPi));
 }
 
 bool ZPlaneEditor::nearAxis(std::complex<double> z, double px) const {
@@ -947,11 +950,8 @@ void ZPlaneEditor::nudgeSelectedBand(double steps) {
     if (m_selBand < 0 || m_selBand >= static_cast<int>(d.bandsHz.size())) {
         return;
     }
-    const double step = hzStep();
-    const double nyq = d.fs / 2.0;
-    const double margin = std::min(step, nyq / 4.0);
     const double cur = d.bandsHz[static_cast<std::size_t>(m_selBand)];
-    const double hz = std::clamp(roundToStep(cur + steps * step, step), margin, nyq - margin);
+    const double hz = snapHz(cur + steps * hzStep());
     if (hz == cur) {
         return;
     }
@@ -988,11 +988,7 @@ bool ZPlaneEditor::nudgeSelectedZero(int key, double steps) {
         case FixedZero::Kind::Pair:
             if (alongAngle) {
                 // Left / Right: the angle, in the circle's frequency steps (as a band).
-                const double step = hzStep();
-                const double nyq = d.fs / 2.0;
-                const double margin = std::min(step, nyq / 4.0);
-                next.hz = std::clamp(roundToStep(cur.hz + (up ? steps : -steps) * step, step),
-                                     margin, nyq - margin);
+                next.hz = snapHz(cur.hz + (up ? steps : -steps) * hzStep());
             } else {
                 // Up / Down: the radius, inside the disk.
                 const double step = radiusStep();

@@ -105,6 +105,8 @@ private:
     bool nudgeSelectedZero(int key, double steps);
     /// Frequency step (Hz): a power of ten no larger than one pixel of arc on the circle.
     double hzStep() const;
+    /// `hz` rounded to hzStep() and kept one step inside (0, fs/2).
+    double snapHz(double hz) const;
     /// Radius / real-value step: a power of ten no larger than one pixel.
     double radiusStep() const;
     QString describe(const Hit& h, int precision) const;
