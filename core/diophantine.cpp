@@ -41,7 +41,7 @@ Polynomial interpolateAtRoots(const std::vector<cplx>& xr, int t,
     const Eigen::VectorXcd sol = vm.fullPivLu().solve(rhs);
     std::vector<double> c(static_cast<std::size_t>(t + nb), 0.0);
     for (int i = 0; i < nb; ++i) {
-        c[static_cast<std::size_t>(t + i)] = sol(i).real();
+        c[static_cast<std::size_t>(t) + static_cast<std::size_t>(i)] = sol(i).real();
     }
     return Polynomial(c);
 }
@@ -57,7 +57,8 @@ Polynomial deconvolve(const Polynomial& rest, const Polynomial& b0) {
         const double c = work[static_cast<std::size_t>(i)];
         bq[static_cast<std::size_t>(i)] = c;
         for (int j = 0; j <= nb0; ++j) {
-            work[static_cast<std::size_t>(i + j)] -= c * b0[static_cast<std::size_t>(j)];
+            work[static_cast<std::size_t>(i) + static_cast<std::size_t>(j)] -=
+                c * b0[static_cast<std::size_t>(j)];
         }
     }
     return Polynomial(bq);
