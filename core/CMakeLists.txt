@@ -16,6 +16,11 @@ add_library(waterbed_core STATIC
   loop_analysis.cpp
   project.cpp
   presets.cpp
+  continuous.cpp
+  loop_gain.cpp
+  frf.cpp
+  measured_analysis.cpp
+  tf_text.cpp
 )
 target_include_directories(waterbed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(waterbed_core PUBLIC Eigen3::Eigen)

@@ -26,4 +26,24 @@ double normToDb(cplx v) {
     return std::clamp(10.0 * std::log10(n), kDbFloor, kDbCeil);
 }
 
+void unwrapRadToDegInPlace(std::vector<double>& v) {
+    constexpr double kPi = 3.14159265358979323846;
+    double offset = 0, prev = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        double cur = v[i] + offset;
+        if (i > 0) {
+            while (cur - prev > kPi) {
+                offset -= 2 * kPi;
+                cur -= 2 * kPi;
+            }
+            while (cur - prev < -kPi) {
+                offset += 2 * kPi;
+                cur += 2 * kPi;
+            }
+        }
+        prev = cur;
+        v[i] = cur * 180.0 / kPi;
+    }
+}
+
 }  // namespace waterbed

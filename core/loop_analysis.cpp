@@ -8,70 +8,6 @@ namespace waterbed {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
-double toDeg(double rad) {
-    return rad * 180.0 / kPi;
-}
-
-/// Bisection for a sign change of f in [lo, hi] (f(lo) and f(hi) on opposite sides of 0).
-double bisect(const std::function<double(double)>& f, double lo, double hi) {
-    const bool sLo = f(lo) < 0;
-    for (int i = 0; i < 100; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        if (mid == lo || mid == hi) {
-            break;
-        }
-        ((f(mid) < 0) == sLo ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
-}
-
-/// Gain and phase margins of the baseline loop P C from the sign changes of ln|L| (gain
-/// crossovers) and Im L (phase crossovers) between neighbouring grid points.
-void baselineMargins(const LoopModel& loop, const std::vector<double>& grid, LoopAnalysis& a) {
-    const double fs = loop.fs;
-    auto L = [&loop](double w) {
-        const cplx x = std::polar(1.0, -w);
-        return loop.plant.evalX(x) * loop.controller.evalX(x);
-    };
-    a.phaseMarginDeg = INFINITY;
-    a.gainMarginInfinite = true;
-    a.gainMarginDb = INFINITY;
-    auto logMag = [&L](double w) { return std::log(std::abs(L(w))); };
-    auto imL = [&L](double w) { return L(w).imag(); };
-    for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
-        const double m0 = logMag(grid[i]), m1 = logMag(grid[i + 1]);
-        if (std::isfinite(m0) && std::isfinite(m1) && (m0 < 0) != (m1 < 0)) {
-            const double wc = bisect(logMag, grid[i], grid[i + 1]);
-            const double ph = toDeg(std::arg(L(wc)));
-            const double pm = ph <= 0 ? ph + 180.0 : ph - 180.0;
-            if (std::abs(pm) < std::abs(a.phaseMarginDeg)) {
-                a.phaseMarginDeg = pm;
-                a.crossoverHz = toHz(wc, fs);
-            }
-        }
-        const double i0 = imL(grid[i]), i1 = imL(grid[i + 1]);
-        if ((i0 < 0) != (i1 < 0)) {
-            const double wp = bisect(imL, grid[i], grid[i + 1]);
-            const cplx lp = L(wp);
-            if (lp.real() < 0 && std::abs(lp) < 1.0) {
-                const double gm = -20.0 * std::log10(std::abs(lp));
-                if (gm < a.gainMarginDb) {
-                    a.gainMarginDb = gm;
-                    a.gainMarginInfinite = false;
-                }
-            }
-        }
-    }
-    if (!std::isfinite(a.phaseMarginDeg)) {
-        a.phaseMarginDeg = 0;
-    }
-    if (a.gainMarginInfinite) {
-        a.gainMarginDb = 0;
-    }
-}
-
 /// The robust-stability margin and the peak sensitivities with and without the DOB.
 void peaks(const LoopModel& loop, const std::vector<double>& grid, LoopAnalysis& a) {
     const double fs = loop.fs;
@@ -124,8 +60,18 @@ LoopAnalysis analyzeLoop(const LoopModel& loop) {
     // search then refine them, so a denser grid only costs time on the interactive path.
     const auto grid =
         bandRefinedGrid(loop.q.bandsRad(), loop.q.spec().alpha, toRad(fs * 1e-5, fs), 4000, true);
-    baselineMargins(loop, grid, a);
+    loopMargins(loop, grid, a.baseline, a.withDob);
     peaks(loop, grid, a);
+    a.withDob.stable = a.stable;
+    a.withDob.maxPoleRadius = a.maxPoleRadius;
+    a.withDob.peakSensitivity = a.peakSensitivity;
+    a.withDob.modulusMargin = 1.0 / a.peakSensitivity.value;
+    a.baseline.peakSensitivity = a.peakBaselineSensitivity;
+    a.baseline.modulusMargin = 1.0 / a.peakBaselineSensitivity.value;
+    a.gainMarginInfinite = !a.baseline.upperGainMargin;
+    a.gainMarginDb = a.baseline.upperGainMargin ? a.baseline.upperGainMargin->gainMarginDb : 0.0;
+    a.phaseMarginDeg = a.baseline.phaseMargin ? a.baseline.phaseMargin->phaseMarginDeg : 0.0;
+    a.crossoverHz = a.baseline.phaseMargin ? a.baseline.phaseMargin->hz : 0.0;
     return a;
 }
 

@@ -5,6 +5,7 @@
 /// peak sensitivities.
 
 #include "core/frequency_grid.h"
+#include "core/loop_gain.h"
 #include "core/loop_model.h"
 
 namespace waterbed {
@@ -12,8 +13,14 @@ namespace waterbed {
 struct LoopAnalysis {
     bool stable = false;
     double maxPoleRadius = 0;  ///< of the characteristic polynomial Y eq. (6)
-    /// Baseline P C: smallest gain increase (dB) that reaches -1 at a phase crossover with
-    /// |P C| < 1. No such crossover: gainMarginInfinite is set and gainMarginDb is 0.
+    /// The baseline loop P C and the loop with the DOB, P C~ (Y eq. 5): crossovers, upper and
+    /// lower gain margins, phase margins, modulus margin (core/loop_gain.h). withDob.stable and
+    /// withDob.maxPoleRadius are `stable` and `maxPoleRadius` above.
+    LoopMargins baseline, withDob;
+    /// Baseline P C, as before LoopMargins (kept for existing readers; prefer `baseline`):
+    /// smallest gain increase (dB) that reaches -1 at a phase crossover with |P C| < 1. No such
+    /// crossover: gainMarginInfinite is set and gainMarginDb is 0. No gain crossover at all:
+    /// phaseMarginDeg and crossoverHz are 0 (baseline.phaseMargin is nullopt).
     double gainMarginDb = 0;
     bool gainMarginInfinite = false;
     double phaseMarginDeg = 0;

@@ -1,10 +1,56 @@
 #include "core/project.h"
 
+#include <cmath>
+
 #include "core/errors.h"
 
 namespace waterbed {
 
 TransferFunction TfSpec::build(const std::string& field, bool allowZero) const {
+    return build(field, NAN, allowZero, nullptr);
+}
+
+namespace {
+
+TransferFunction buildContinuous(const TfSpec& tf, const std::string& field, double fs,
+                                 bool allowZero, std::vector<std::string>* warnings) {
+    if (!std::isfinite(fs)) {
+        throw InputError(field, field +
+                                    ": a continuous-time transfer function (form \"s\") needs the "
+                                    "sample rate to be discretized");
+    }
+    SZpk g;
+    if (tf.sFactored) {
+        g = SZpk{tf.zeros, tf.poles, tf.k};
+        validateSZpk(g, field, allowZero);
+    } else {
+        g = sZpkFromCoefficients(tf.num, tf.den, fs, field, allowZero);
+    }
+    Discretized d = discretize(g, fs, tf.discretize, field);
+    if (warnings) {
+        warnings->insert(warnings->end(), d.warnings.begin(), d.warnings.end());
+    }
+    return d.tf;
+}
+
+}  // namespace
+
+TransferFunction TfSpec::build(const std::string& field, double fs, bool allowZero,
+                               std::vector<std::string>* warnings) const {
+    if (delaySamples < 0 || delaySamples > kMaxDelaySamples) {
+        throw InputError(field + ".delaySamples",
+                         field + ".delaySamples = " + std::to_string(delaySamples) +
+                             " is out of range: allowed 0 to " + std::to_string(kMaxDelaySamples));
+    }
+    TransferFunction tf = buildUndelayed(field, fs, allowZero, warnings);
+    if (delaySamples > 0) {
+        tf.num.factors.insert(tf.num.factors.begin(), Polynomial::delay(delaySamples));
+    }
+    return tf;
+}
+
+TransferFunction TfSpec::buildUndelayed(const std::string& field, double fs, bool allowZero,
+                                        std::vector<std::string>* warnings) const {
     switch (form) {
         case Form::Z:
             return TransferFunction::fromZ(num, den, field, allowZero);
@@ -15,6 +61,8 @@ TransferFunction TfSpec::build(const std::string& field, bool allowZero) const {
                 return TransferFunction::fromX({0.0}, {1.0}, field, true);
             }
             return TransferFunction::fromZpk(zeros, poles, k, field);
+        case Form::S:
+            return buildContinuous(*this, field, fs, allowZero, warnings);
     }
     throw InputError(field, field + ": unknown form");
 }
@@ -23,7 +71,7 @@ BuiltProject buildProject(const Project& p) {
     validate(p.design);
     BuiltProject b;
     const double fs = p.design.fs;
-    const TransferFunction plant = p.plant.build("plant");
+    const TransferFunction plant = p.plant.build("plant", fs, false, &b.warnings);
     b.inverse = nominalInverse(plant, fs, p.inverse, "inverse");
     const int m = p.design.m;
     if (m < b.inverse.m) {
@@ -41,11 +89,18 @@ BuiltProject buildProject(const Project& p) {
     }
     b.warnings.insert(b.warnings.end(), b.inverse.warnings.begin(), b.inverse.warnings.end());
     b.loop.fs = fs;
-    b.loop.plant = p.truePlant ? p.truePlant->build("truePlant") : plant;
-    b.loop.controller = p.controller.build("controller", true);
+    b.loop.plant = p.truePlant ? p.truePlant->build("truePlant", fs, false, &b.warnings) : plant;
+    b.loop.controller = p.controller.build("controller", fs, true, &b.warnings);
     b.loop.zmPhatInv = b.inverse.zmPhatInv;
     b.loop.q = QDesign::design(p.design);
     b.warnings.insert(b.warnings.end(), b.loop.q.warnings().begin(), b.loop.q.warnings().end());
+    if (p.measuredPlant) {
+        validateFrf(*p.measuredPlant, "measuredPlant");
+        b.measured = usablePoints(*p.measuredPlant, fs);
+        if (b.measured.dropped > 0) {
+            b.warnings.push_back(frfDroppedWarning(b.measured, fs));
+        }
+    }
     return b;
 }
 

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "core/continuous.h"
 #include "core/design.h"
+#include "core/frf.h"
 #include "core/loop_model.h"
 #include "core/plant.h"
 
@@ -15,16 +17,34 @@ namespace waterbed {
 
 /// How a transfer function was entered; kept so that saving writes back what the user typed.
 struct TfSpec {
-    enum class Form { Z, ZInverse, Zpk };
+    /// S: continuous time, discretized at the project's fs (core/continuous.h).
+    enum class Form { Z, ZInverse, Zpk, S };
     Form form = Form::Z;
-    std::vector<double> num, den;    ///< Z: descending powers of z; ZInverse: ascending in z^-1
-    std::vector<cplx> zeros, poles;  ///< Zpk
-    double k = 1.0;                  ///< Zpk gain
+    /// Z: descending powers of z; ZInverse: ascending in z^-1; S: descending powers of s.
+    std::vector<double> num, den;
+    std::vector<cplx> zeros, poles;  ///< Zpk (z-plane); S with sFactored (s-plane, rad/s)
+    double k = 1.0;                  ///< Zpk / S-factored gain
+    bool sFactored = false;          ///< S: zeros/poles/k instead of num/den
+    Discretization discretize;       ///< S only: how G(s) becomes G(z) at fs
+    int delaySamples = 0;            ///< any form: an extra z^-delaySamples, 0..kMaxDelaySamples
     friend bool operator==(const TfSpec&, const TfSpec&) = default;
 
     /// @throws InputError naming `field`. `allowZero` admits a zero numerator (controller C = 0).
+    /// Form S needs the sample rate: use the overload with fs (this one refuses it).
     TransferFunction build(const std::string& field, bool allowZero = false) const;
+    /// Any form at the sample rate `fs` (form S is discretized, the delay applied). Notes such as
+    /// an aliased continuous root are appended to `warnings` when it is given.
+    /// @throws InputError naming `field` ("plant.discretize.method", "plant.delaySamples", ...)
+    TransferFunction build(const std::string& field, double fs, bool allowZero = false,
+                           std::vector<std::string>* warnings = nullptr) const;
+
+private:
+    TransferFunction buildUndelayed(const std::string& field, double fs, bool allowZero,
+                                    std::vector<std::string>* warnings) const;
 };
+
+/// Largest `delaySamples` of a transfer function.
+constexpr int kMaxDelaySamples = 100;
 
 struct Project {
     std::string name;
@@ -34,6 +54,8 @@ struct Project {
     InverseRule inverse;
     TfSpec controller;
     DesignSpec design;  ///< design.fs is the project's sample rate
+    /// A measured frequency response of the plant (core/frf.h), kept inline in the project.
+    std::optional<MeasuredFrf> measuredPlant;
     friend bool operator==(const Project&, const Project&) = default;
 };
 
@@ -43,6 +65,8 @@ struct BuiltProject {
     LoopModel loop;
     NominalInverse inverse;
     std::vector<std::string> warnings;
+    /// The measured plant's points below fs/2 (empty without a measured plant).
+    MeasuredPoints measured;
 };
 BuiltProject buildProject(const Project& p);
 

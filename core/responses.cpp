@@ -1,51 +1,18 @@
 #include "core/responses.h"
 
 #include <cmath>
-#include <numbers>
 
 namespace waterbed {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
-double toDeg(double rad) {
-    return rad * 180.0 / kPi;
-}
-
-/// Radians -> unwrapped degrees, in place.
-void unwrapDegInPlace(std::vector<double>& v) {
-    double offset = 0, prev = 0;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        double cur = v[i] + offset;
-        if (i > 0) {
-            while (cur - prev > kPi) {
-                offset -= 2 * kPi;
-                cur -= 2 * kPi;
-            }
-            while (cur - prev < -kPi) {
-                offset += 2 * kPi;
-                cur += 2 * kPi;
-            }
-        }
-        prev = cur;
-        v[i] = toDeg(cur);
-    }
-}
-
 double safeArg(cplx v) {
     return std::isfinite(v.real()) && std::isfinite(v.imag()) ? std::arg(v) : 0.0;
 }
 
-}  // namespace
-
-Responses computeResponses(const LoopModel& loop, const std::vector<double>& hz) {
-    Responses r;
-    computeResponses(loop, hz, r);
-    return r;
-}
-
-void computeResponses(const LoopModel& loop, const std::vector<double>& hz, Responses& r) {
+/// `plant`: the plant's values at hz, or nullptr for the model's.
+void responsesImpl(const LoopModel& loop, const std::vector<double>& hz, const cplx* plant,
+                   Responses& r) {
     r.hz = hz;
     const std::size_t n = hz.size();
     // Phases are computed wrapped into the *Deg vectors, then unwrapped in place.
@@ -63,7 +30,7 @@ void computeResponses(const LoopModel& loop, const std::vector<double>& hz, Resp
         const cplx x = std::polar(1.0, -w);
         const cplx q = loop.q.q(w);
         const cplx om = loop.q.oneMinusZmQ(w);
-        const cplx p = loop.plant.evalX(x);
+        const cplx p = plant ? plant[i] : loop.plant.evalX(x);
         const cplx c = loop.controller.evalX(x);
         const cplx pn = loop.zmPhatInv.evalX(x);
         const cplx l = p * c;
@@ -85,8 +52,25 @@ void computeResponses(const LoopModel& loop, const std::vector<double>& hz, Resp
         r.boundDb[i] = normToDb(1.0 + l) - normToDb(pn * p - std::polar(1.0, -m * w));
     }
     for (auto* v : {&r.qDeg, &r.omDeg, &r.sDeg, &r.lDeg}) {
-        unwrapDegInPlace(*v);
+        unwrapRadToDegInPlace(*v);
     }
+}
+
+}  // namespace
+
+Responses computeResponses(const LoopModel& loop, const std::vector<double>& hz) {
+    Responses r;
+    computeResponses(loop, hz, r);
+    return r;
+}
+
+void computeResponses(const LoopModel& loop, const std::vector<double>& hz, Responses& r) {
+    responsesImpl(loop, hz, nullptr, r);
+}
+
+void computeResponses(const LoopModel& loop, const std::vector<double>& hz,
+                      const std::vector<cplx>& plant, Responses& r) {
+    responsesImpl(loop, hz, plant.data(), r);
 }
 
 }  // namespace waterbed

@@ -25,5 +25,11 @@ struct Responses {
 Responses computeResponses(const LoopModel& loop, const std::vector<double>& hz);
 /// Same into `out`, reusing its storage (the interactive path recomputes on every edit).
 void computeResponses(const LoopModel& loop, const std::vector<double>& hz, Responses& out);
+/// The same with the plant's value given at every frequency: `plant[i]` takes the role of the
+/// true plant P(e^{jw_i}) (a measured response, core/frf.h) in S_o, S (Y eq. 9), T, P C and the
+/// robust bound; the nominal inverse and Q stay the model's.
+/// @pre plant.size() == hz.size()
+void computeResponses(const LoopModel& loop, const std::vector<double>& hz,
+                      const std::vector<cplx>& plant, Responses& out);
 
 }  // namespace waterbed

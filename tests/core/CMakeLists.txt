@@ -14,6 +14,12 @@ add_executable(core_tests
   waterbed_metrics_test.cpp
   loop_analysis_test.cpp
   root_refinement_test.cpp
+  continuous_test.cpp
+  loop_gain_test.cpp
+  frf_test.cpp
+  measured_analysis_test.cpp
+  tf_text_test.cpp
+  hdd_servo_test.cpp
 )
 target_link_libraries(core_tests PRIVATE waterbed_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
