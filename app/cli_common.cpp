@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "app/command.h"
+#include "app/loop_options.h"
 #include "core/errors.h"
 #include "core/presets.h"
 #include "io/atomic_file.h"
@@ -282,10 +283,17 @@ void applyDesignOptions(const CommandLine& cl, DesignSpec& spec, std::vector<std
 
 DesignRun runDesign(const CommandLine& cl, bool requireProject) {
     DesignRun run;
-    std::optional<Source> source =
-        requireProject ? std::optional<Source>(requireSource(cl)) : loadSource(cl);
+    std::optional<Source> source = requireProject && !cl.loopOptions
+                                       ? std::optional<Source>(requireSource(cl))
+                                       : loadSource(cl);
     DesignSpec spec = source ? source->project.design : DesignSpec{};
     applyDesignOptions(cl, spec, run.warnings);
+    if (cl.loopOptions) {  // --plant, --controller, --frf, ... (issue 13)
+        applyLoopOptions(cl, source, spec, run.warnings);
+        if (requireProject && !source) {
+            requireSource(cl);  // throws: names --project / --preset
+        }
+    }
     validate(spec);
     if (source) {
         // A project file was built when it was read: build again only if options changed it.

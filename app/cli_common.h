@@ -46,6 +46,10 @@ public:
     std::optional<int> parse(const QStringList& args);
 
     bool isSet(const QString& name) const { return m_parser.isSet(name); }
+
+    /// Set by addLoopOptions (app/loop_options.h): runDesign then applies them.
+    bool loopOptions = false;
+    bool frfOption = false;
     QString value(const QString& name) const { return m_parser.value(name); }
 
 private:

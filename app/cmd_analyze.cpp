@@ -1,45 +1,116 @@
 // `waterbed analyze`: the closed loop with the DOB: stability (Y eq. 6), baseline margins,
-// robust stability and the peak sensitivity.
+// robust stability and the peak sensitivity; the loop gain's margins with and without the DOB
+// and the analysis with a measured plant (issue 13).
 
 #include <QJsonArray>
 #include <QJsonObject>
 
 #include "app/cli_common.h"
 #include "app/command.h"
+#include "app/loop_options.h"
 #include "core/decibel.h"
 #include "core/loop_analysis.h"
+#include "core/measured_analysis.h"
 #include "io/project_io.h"
 
 namespace waterbed::app {
 
 namespace {
 
-QJsonObject analysisJson(const LoopAnalysis& a, const std::vector<std::string>& warnings) {
+QJsonValue finiteOrNull(const std::optional<double>& v, const std::string& field) {
+    return v ? io::finiteJson(*v, field) : QJsonValue(QJsonValue::Null);
+}
+
+QJsonObject peakJson(const Peak& p, const char* valueKey, const std::string& field) {
+    return QJsonObject{{valueKey, io::finiteJson(p.value, field + "." + valueKey)},
+                       {"hz", io::finiteJson(p.hz, field + ".hz")}};
+}
+
+constexpr const char* kUnstableReason = "the closed loop is unstable: margins are not meaningful";
+
+/// Margins of one loop as engineers read them (issue 13, section 2): upper and lower gain
+/// margins, every crossover, the modulus margin; null plus a reason where there is no number
+/// (no crossover, an infinite margin, an unstable loop).
+void addMargins(QJsonObject& o, const LoopMargins& m, const std::string& f) {
+    o["stable"] = m.stable;
+    if (!m.stable) {
+        for (const char* k : {"gainMarginDb", "lowerGainMarginDb", "phaseMarginDeg", "crossoverHz",
+                              "modulusMargin"}) {
+            o[k] = QJsonValue(QJsonValue::Null);
+        }
+        o["gainMarginInfinite"] = false;
+        o["marginsReason"] = kUnstableReason;
+        return;
+    }
+    const auto& up = m.upperGainMargin;
+    const auto& low = m.lowerGainMargin;
+    o["gainMarginDb"] =
+        finiteOrNull(up ? std::optional(up->gainMarginDb) : std::nullopt, f + ".gainMarginDb");
+    o["gainMarginHz"] =
+        finiteOrNull(up ? std::optional(up->hz) : std::nullopt, f + ".gainMarginHz");
+    o["gainMarginInfinite"] = !up;
+    o["lowerGainMarginDb"] = finiteOrNull(low ? std::optional(low->gainMarginDb) : std::nullopt,
+                                          f + ".lowerGainMarginDb");
+    o["lowerGainMarginHz"] =
+        finiteOrNull(low ? std::optional(low->hz) : std::nullopt, f + ".lowerGainMarginHz");
+    const auto& pm = m.phaseMargin;
+    o["phaseMarginDeg"] =
+        finiteOrNull(pm ? std::optional(pm->phaseMarginDeg) : std::nullopt, f + ".phaseMarginDeg");
+    o["crossoverHz"] = finiteOrNull(pm ? std::optional(pm->hz) : std::nullopt, f + ".crossoverHz");
+    if (!pm) {
+        o["noCrossoverReason"] = QString::fromStdString(m.noCrossoverReason);
+    }
+    QJsonArray gc, pc;
+    for (const GainCrossover& g : m.gainCrossovers) {
+        gc.append(
+            QJsonObject{{"hz", io::finiteJson(g.hz, f + ".crossovers.hz")},
+                        {"phaseMarginDeg",
+                         io::finiteJson(g.phaseMarginDeg, f + ".crossovers.phaseMarginDeg")}});
+    }
+    for (const PhaseCrossover& p : m.phaseCrossovers) {
+        pc.append(QJsonObject{
+            {"hz", io::finiteJson(p.hz, f + ".phaseCrossovers.hz")},
+            {"gainMarginDb", io::finiteJson(p.gainMarginDb, f + ".phaseCrossovers.gainMarginDb")}});
+    }
+    o["crossovers"] = gc;
+    o["phaseCrossovers"] = pc;
+    o["modulusMargin"] = io::finiteJson(m.modulusMargin, f + ".modulusMargin");
+}
+
+QJsonObject analysisJson(const LoopAnalysis& a, const std::optional<MeasuredAnalysis>& measured,
+                         const std::vector<std::string>& warnings) {
     QJsonObject baseline;
-    // An infinite gain margin (the phase never crosses -180 degrees) is not a number: JSON
-    // gets null plus an explicit flag.
-    baseline["gainMarginDb"] = a.gainMarginInfinite
-                                   ? QJsonValue(QJsonValue::Null)
-                                   : io::finiteJson(a.gainMarginDb, "baseline.gainMarginDb");
-    baseline["gainMarginInfinite"] = a.gainMarginInfinite;
-    baseline["phaseMarginDeg"] = io::finiteJson(a.phaseMarginDeg, "baseline.phaseMarginDeg");
-    baseline["crossoverHz"] = io::finiteJson(a.crossoverHz, "baseline.crossoverHz");
-    baseline["peakSensitivity"] = QJsonObject{
-        {"value",
-         io::finiteJson(a.peakBaselineSensitivity.value, "baseline.peakSensitivity.value")},
-        {"hz", io::finiteJson(a.peakBaselineSensitivity.hz, "baseline.peakSensitivity.hz")}};
+    addMargins(baseline, a.baseline, "baseline");
+    baseline["peakSensitivity"] =
+        peakJson(a.peakBaselineSensitivity, "value", "baseline.peakSensitivity");
+    QJsonObject withDob;
+    addMargins(withDob, a.withDob, "withDob");
+    withDob["maxPoleRadius"] = io::finiteJson(a.maxPoleRadius, "withDob.maxPoleRadius");
+    withDob["peakSensitivity"] = peakJson(a.peakSensitivity, "value", "withDob.peakSensitivity");
 
     QJsonObject o;
     o["stable"] = a.stable;
     o["maxPoleRadius"] = io::finiteJson(a.maxPoleRadius, "maxPoleRadius");
     o["baseline"] = baseline;
-    o["robustMargin"] =
-        QJsonObject{{"ratio", io::finiteJson(a.robustMargin.value, "robustMargin.ratio")},
-                    {"hz", io::finiteJson(a.robustMargin.hz, "robustMargin.hz")}};
-    o["robustlyStable"] = a.robustMargin.value < 1.0;
-    o["peakSensitivity"] =
-        QJsonObject{{"value", io::finiteJson(a.peakSensitivity.value, "peakSensitivity.value")},
-                    {"hz", io::finiteJson(a.peakSensitivity.hz, "peakSensitivity.hz")}};
+    o["withDob"] = withDob;
+    o["robustMargin"] = peakJson(a.robustMargin, "ratio", "robustMargin");
+    // Robust stability (Y sec. 3) is a statement about a stable nominal loop only.
+    o["robustlyStable"] = a.stable && a.robustMargin.value < 1.0;
+    o["peakSensitivity"] = peakJson(a.peakSensitivity, "value", "peakSensitivity");
+    if (measured) {
+        const MeasuredAnalysis& m = *measured;
+        o["measured"] = QJsonObject{
+            {"points", static_cast<double>(m.points)},
+            {"dropped", static_cast<double>(m.dropped)},
+            {"robustMargin", peakJson(m.robustMargin, "ratio", "measured.robustMargin")},
+            {"robustlyStable", a.stable && m.robustMargin.value < 1.0},
+            {"peakSensitivity", peakJson(m.peakSensitivity, "value", "measured.peakSensitivity")},
+            {"peakBaselineSensitivity",
+             peakJson(m.peakBaselineSensitivity, "value", "measured.peakBaselineSensitivity")},
+            {"peakMultiplicativeError",
+             peakJson(m.peakMultiplicativeError, "value", "measured.peakMultiplicativeError")},
+            {"peakModelError", peakJson(m.peakModelError, "value", "measured.peakModelError")}};
+    }
     QJsonArray w;
     for (const std::string& s : warnings) {
         w.append(QString::fromStdString(s));
@@ -48,25 +119,64 @@ QJsonObject analysisJson(const LoopAnalysis& a, const std::vector<std::string>& 
     return o;
 }
 
-QString analysisText(const LoopAnalysis& a, const std::vector<std::string>& warnings) {
+QString marginsText(const LoopMargins& m) {
+    if (!m.stable) {
+        return QStringLiteral("UNSTABLE closed loop: no margins (they are not meaningful)");
+    }
+    QString t = QStringLiteral("gain margin %1")
+                    .arg(m.upperGainMargin
+                             ? fmt(m.upperGainMargin->gainMarginDb) + QStringLiteral(" dB at ") +
+                                   fmt(m.upperGainMargin->hz) + QStringLiteral(" Hz")
+                             : QStringLiteral("infinite"));
+    if (m.lowerGainMargin) {
+        t += QStringLiteral(", lower gain margin %1 dB at %2 Hz")
+                 .arg(fmt(m.lowerGainMargin->gainMarginDb), fmt(m.lowerGainMargin->hz));
+    }
+    if (m.phaseMargin) {
+        t += QStringLiteral(", phase margin %1 deg, crossover %2 Hz")
+                 .arg(fmt(m.phaseMargin->phaseMarginDeg), fmt(m.phaseMargin->hz));
+        if (m.gainCrossovers.size() > 1) {
+            QStringList all;
+            for (const GainCrossover& g : m.gainCrossovers) {
+                all << QStringLiteral("%1 Hz (%2 deg)").arg(fmt(g.hz), fmt(g.phaseMarginDeg));
+            }
+            t += QStringLiteral("; crossovers ") + all.join(QStringLiteral(", "));
+        }
+    } else {
+        t += QStringLiteral(", ") + QString::fromStdString(m.noCrossoverReason);
+    }
+    t += QStringLiteral(", modulus margin %1").arg(fmt(m.modulusMargin));
+    return t;
+}
+
+QString analysisText(const LoopAnalysis& a, const std::optional<MeasuredAnalysis>& measured,
+                     const std::vector<std::string>& warnings) {
     QString t;
     t += QStringLiteral("Closed loop with DOB (Y eq. 6): %1, max pole radius %2\n")
              .arg(a.stable ? QStringLiteral("stable") : QStringLiteral("UNSTABLE"),
                   fmt(a.maxPoleRadius));
-    t += QStringLiteral("Baseline loop P C: gain margin %1, phase margin %2 deg, crossover %3 Hz\n")
-             .arg(a.gainMarginInfinite ? QStringLiteral("infinite")
-                                       : fmt(a.gainMarginDb) + QStringLiteral(" dB"),
-                  fmt(a.phaseMarginDeg), fmt(a.crossoverHz));
+    t += QStringLiteral("Baseline loop P C: %1\n").arg(marginsText(a.baseline));
     t += QStringLiteral("  peak |S_o| %1 (%2 dB) at %3 Hz\n")
              .arg(fmt(a.peakBaselineSensitivity.value), fmt(toDb(a.peakBaselineSensitivity.value)),
                   fmt(a.peakBaselineSensitivity.hz));
+    t += QStringLiteral("Loop with DOB P C~ (Y eq. 5): %1\n").arg(marginsText(a.withDob));
     t += QStringLiteral("Robust stability max |Q (P Phat^-1 - 1)| / |1 + P C| = %1 at %2 Hz (%3)\n")
              .arg(fmt(a.robustMargin.value), fmt(a.robustMargin.hz),
-                  a.robustMargin.value < 1.0 ? QStringLiteral("< 1: robustly stable")
-                                             : QStringLiteral(">= 1: not guaranteed"));
+                  !a.stable                    ? QStringLiteral("the loop is unstable")
+                  : a.robustMargin.value < 1.0 ? QStringLiteral("< 1: robustly stable")
+                                               : QStringLiteral(">= 1: not guaranteed"));
     t += QStringLiteral("Peak |S| with DOB: %1 (%2 dB) at %3 Hz\n")
              .arg(fmt(a.peakSensitivity.value), fmt(toDb(a.peakSensitivity.value)),
                   fmt(a.peakSensitivity.hz));
+    if (measured) {
+        const MeasuredAnalysis& m = *measured;
+        t += QStringLiteral(
+                 "Measured plant (%1 points): robust-stability ratio %2 at %3 Hz, "
+                 "peak |S| %4 (%5 dB) at %6 Hz\n")
+                 .arg(QString::number(m.points), fmt(m.robustMargin.value), fmt(m.robustMargin.hz),
+                      fmt(m.peakSensitivity.value), fmt(toDb(m.peakSensitivity.value)),
+                      fmt(m.peakSensitivity.hz));
+    }
     for (const std::string& w : warnings) {
         t += QStringLiteral("warning: %1\n").arg(QString::fromStdString(w));
     }
@@ -79,6 +189,7 @@ int runAnalyze(const QStringList& args) {
                                   "stability and peak sensitivity. Needs a project or preset."));
     cl.addSourceOptions();
     cl.addDesignOptions();
+    addLoopOptions(cl, true);
     cl.addJsonOption();
     cl.addOutOption(QStringLiteral("Write the output to FILE instead of standard output."));
     if (const auto code = cl.parse(args)) {
@@ -87,10 +198,16 @@ int runAnalyze(const QStringList& args) {
     return guarded(QStringLiteral("analyze"), [&] {
         const DesignRun run = runDesign(cl, true);
         const LoopAnalysis a = analyzeLoop(run.built->loop);
-        const QJsonObject json = analysisJson(a, run.warnings);  // names any non-finite field
+        std::optional<MeasuredAnalysis> measured;
+        if (!run.built->measured.empty()) {
+            measured = analyzeMeasured(run.built->loop, run.built->measured);
+        }
+        // names any non-finite field
+        const QJsonObject json = analysisJson(a, measured, run.warnings);
         const QByteArray out = cl.isSet(QStringLiteral("json"))
                                    ? jsonBytes(json)
-                                   : analysisText(a, run.warnings).toUtf8();
+                                   : analysisText(a, measured, run.warnings).toUtf8();
+        saveProjectIfAsked(cl, run);
         writeOutput(cl.value(QStringLiteral("out")), out);
         return int{kOk};
     });

@@ -6,6 +6,7 @@
 
 #include "app/cli_common.h"
 #include "app/command.h"
+#include "app/loop_options.h"
 #include "core/decibel.h"
 #include "core/waterbed_metrics.h"
 #include "io/export.h"
@@ -146,6 +147,7 @@ int runDesignCommand(const QStringList& args) {
                                   "Command-line values override the project's."));
     cl.addSourceOptions();
     cl.addDesignOptions();
+    addLoopOptions(cl, false);
     cl.addJsonOption();
     cl.addOutOption(QStringLiteral("Write the output to FILE instead of standard output."));
     if (const auto code = cl.parse(args)) {
@@ -159,6 +161,7 @@ int runDesignCommand(const QStringList& args) {
         const QJsonObject json = designJson(run, m);
         const QByteArray out =
             cl.isSet(QStringLiteral("json")) ? jsonBytes(json) : designText(run, m).toUtf8();
+        saveProjectIfAsked(cl, run);
         writeOutput(cl.value(QStringLiteral("out")), out);
         return int{kOk};
     });

@@ -1,11 +1,13 @@
 // `waterbed response`: the frequency responses of the loop (Q, 1 - z^-m Q, S_o, S, T, P C) on
-// the core's log grid, refined around every band, as CSV.
+// the core's log grid, refined around every band, as CSV; with --frf at the measured frequencies
+// with the measured plant in the role of P.
 
 #include <cmath>
 #include <cstdio>
 
 #include "app/cli_common.h"
 #include "app/command.h"
+#include "app/loop_options.h"
 #include "core/errors.h"
 #include "core/frequency_grid.h"
 #include "core/responses.h"
@@ -21,6 +23,7 @@ int runResponse(const QStringList& args) {
                                   "unwrapped phases in degrees). Needs a project or preset."));
     cl.addSourceOptions();
     cl.addDesignOptions();
+    addLoopOptions(cl, true);
     cl.addOption({"points", "Log-spaced grid points before the refinement around bands.", "N"});
     cl.addOption({"csv", "Write the CSV to FILE (`-` or absent: standard output).", "FILE"});
     if (const auto code = cl.parse(args)) {
@@ -39,7 +42,18 @@ int runResponse(const QStringList& args) {
         }
         const DesignRun run = runDesign(cl, true);
         const LoopModel& loop = run.built->loop;
-        const Responses r = computeResponses(loop, frequencyGrid(loop, grid));
+        Responses r;
+        if (cl.isSet(QStringLiteral("frf"))) {
+            // At the measured frequencies, with the measured plant as P (Y eq. 9; issue 13).
+            const MeasuredPoints& m = run.built->measured;
+            if (m.empty()) {
+                throw InputError("--frf", "--frf: no measured point lies below fs/2 = " +
+                                              formatExact(loop.fs / 2) + " Hz");
+            }
+            computeResponses(loop, m.hz, m.p, r);
+        } else {
+            r = computeResponses(loop, frequencyGrid(loop, grid));
+        }
 
         struct Column {
             const char* name;
@@ -81,6 +95,7 @@ int runResponse(const QStringList& args) {
             }
             csv += '\n';
         }
+        saveProjectIfAsked(cl, run);
         writeOutput(cl.value(QStringLiteral("csv")), QByteArray::fromStdString(csv), "--csv");
         for (const std::string& w : run.warnings) {
             printError(QStringLiteral("warning: %1").arg(QString::fromStdString(w)));

@@ -1,6 +1,8 @@
 find_package(benchmark REQUIRED)
 add_executable(design_bench design_bench.cpp)
 target_link_libraries(design_bench PRIVATE waterbed_core benchmark::benchmark)
+add_executable(loop_bench loop_bench.cpp)
+target_link_libraries(loop_bench PRIVATE waterbed_core benchmark::benchmark)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
   add_subdirectory(sim)
 endif()

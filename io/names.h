@@ -30,8 +30,17 @@ inline constexpr EnumName<FixedZero::Kind> kFixedZeroKindNames[] = {
     {FixedZero::Kind::Nyquist, "nyquist"},
     {FixedZero::Kind::Real, "real"},
     {FixedZero::Kind::Pair, "pair"}};
-inline constexpr EnumName<TfSpec::Form> kTfFormNames[] = {
-    {TfSpec::Form::Z, "z"}, {TfSpec::Form::ZInverse, "zinv"}, {TfSpec::Form::Zpk, "zpk"}};
+inline constexpr EnumName<TfSpec::Form> kTfFormNames[] = {{TfSpec::Form::Z, "z"},
+                                                          {TfSpec::Form::ZInverse, "zinv"},
+                                                          {TfSpec::Form::Zpk, "zpk"},
+                                                          {TfSpec::Form::S, "s"}};
+inline constexpr EnumName<DiscretizeMethod> kDiscretizeMethodNames[] = {
+    {DiscretizeMethod::Zoh, "zoh"},
+    {DiscretizeMethod::Tustin, "tustin"},
+    {DiscretizeMethod::Matched, "matched"}};
+inline constexpr EnumName<MeasuredFrf::Convention> kFrfConventionNames[] = {
+    {MeasuredFrf::Convention::ReIm, "re_im"},
+    {MeasuredFrf::Convention::MagDbPhaseDeg, "mag_db_phase_deg"}};
 inline constexpr EnumName<InverseRule::Kind> kInverseKindNames[] = {
     {InverseRule::Kind::Move, "move"}, {InverseRule::Kind::Mirror, "mirror"}};
 inline constexpr EnumName<sim::Injection> kInjectionNames[] = {{sim::Injection::Input, "input"},

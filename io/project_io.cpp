@@ -167,11 +167,42 @@ private:
     QSet<QString> m_used;
 };
 
+/// The measured plant, inline: hz plus re/im or magDb/phaseDeg, as imported (core/frf.h).
+MeasuredFrf frfFromJson(const QJsonValue& v, const std::string& path) {
+    ObjectReader r(v, path);
+    MeasuredFrf f;
+    f.convention = r.choice("convention", kFrfConventionNames);
+    const bool reIm = f.convention == MeasuredFrf::Convention::ReIm;
+    f.hz = numberArray(r.value("hz"), r.field("hz"));
+    const char* ka = reIm ? "re" : "magDb";
+    const char* kb = reIm ? "im" : "phaseDeg";
+    f.a = numberArray(r.value(ka), r.field(ka));
+    f.b = numberArray(r.value(kb), r.field(kb));
+    f.source = r.string("source", QString()).toStdString();
+    r.finish();
+    return f;  // values: validateFrf in buildProject
+}
+
 TfSpec tfFromJson(const QJsonValue& v, const std::string& path) {
     ObjectReader r(v, path);
     TfSpec tf;
     tf.form = r.choice("form", kTfFormNames);
-    if (tf.form == TfSpec::Form::Zpk) {
+    // Form "s" takes num/den or zeros/poles/k (s-plane, rad/s); the keys say which.
+    tf.sFactored = tf.form == TfSpec::Form::S && r.has("zeros");
+    if (tf.form == TfSpec::Form::S) {
+        if (r.has("discretize")) {
+            ObjectReader d(r.value("discretize"), r.field("discretize"));
+            if (d.has("method")) {
+                tf.discretize.method = d.choice("method", kDiscretizeMethodNames);
+            }
+            tf.discretize.prewarpHz = d.optionalNumber("prewarpHz");
+            d.finish();
+        }
+    }
+    if (r.has("delaySamples")) {
+        tf.delaySamples = r.integer("delaySamples");  // range: TfSpec::build
+    }
+    if (tf.form == TfSpec::Form::Zpk || tf.sFactored) {
         tf.zeros = complexArray(r.value("zeros"), r.field("zeros"));
         tf.poles = complexArray(r.value("poles"), r.field("poles"));
         tf.k = r.number("k");
@@ -248,7 +279,18 @@ QJsonArray complexJson(const std::vector<cplx>& v, const std::string& field) {
 QJsonObject tfToJson(const TfSpec& tf, const std::string& path) {
     QJsonObject o;
     o["form"] = nameOf(kTfFormNames, tf.form);
-    if (tf.form == TfSpec::Form::Zpk) {
+    if (tf.form == TfSpec::Form::S) {
+        QJsonObject d;
+        d["method"] = nameOf(kDiscretizeMethodNames, tf.discretize.method);
+        if (tf.discretize.prewarpHz) {
+            d["prewarpHz"] = num(*tf.discretize.prewarpHz, path + ".discretize.prewarpHz");
+        }
+        o["discretize"] = d;
+    }
+    if (tf.delaySamples != 0) {
+        o["delaySamples"] = tf.delaySamples;
+    }
+    if (tf.form == TfSpec::Form::Zpk || (tf.form == TfSpec::Form::S && tf.sFactored)) {
         o["zeros"] = complexJson(tf.zeros, path + ".zeros");
         o["poles"] = complexJson(tf.poles, path + ".poles");
         o["k"] = num(tf.k, path + ".k");
@@ -256,6 +298,19 @@ QJsonObject tfToJson(const TfSpec& tf, const std::string& path) {
         o["num"] = numArray(tf.num, path + ".num");
         o["den"] = numArray(tf.den, path + ".den");
     }
+    return o;
+}
+
+QJsonObject frfToJson(const MeasuredFrf& f, const std::string& path) {
+    QJsonObject o;
+    const bool reIm = f.convention == MeasuredFrf::Convention::ReIm;
+    o["convention"] = nameOf(kFrfConventionNames, f.convention);
+    if (!f.source.empty()) {
+        o["source"] = QString::fromStdString(f.source);
+    }
+    o["hz"] = numArray(f.hz, path + ".hz");
+    o[reIm ? "re" : "magDb"] = numArray(f.a, path + (reIm ? ".re" : ".magDb"));
+    o[reIm ? "im" : "phaseDeg"] = numArray(f.b, path + (reIm ? ".im" : ".phaseDeg"));
     return o;
 }
 
@@ -412,6 +467,9 @@ ProjectDocument parseUnchecked(const QByteArray& json, const QString& source) {
             typeError("design", "an object", v);
         }
         p.design = designFromJson(v.toObject(), "design");
+    }
+    if (r.has("measuredPlant")) {
+        p.measuredPlant = frfFromJson(r.value("measuredPlant"), "measuredPlant");
     }
     ProjectDocument d;
     if (r.has("simulation")) {
@@ -653,6 +711,9 @@ QJsonObject projectToJson(const Project& p) {
     o["inverse"] = inv;
     o["controller"] = tfToJson(p.controller, "controller");
     o["design"] = designToJson(p.design);
+    if (p.measuredPlant) {
+        o["measuredPlant"] = frfToJson(*p.measuredPlant, "measuredPlant");
+    }
     return o;
 }
 

@@ -10,9 +10,11 @@ add_executable(io_tests
   sim_csv_test.cpp
   names_test.cpp
   atomic_file_test.cpp
+  loop_import_test.cpp
+  mat_import_test.cpp
 )
 target_include_directories(io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(io_tests PRIVATE waterbed_io GTest::gtest_main)
+target_link_libraries(io_tests PRIVATE waterbed_io GTest::gtest_main PkgConfig::MATIO)
 # The export tests also run the real executable (test_util.h).
 add_dependencies(io_tests waterbed)
 target_compile_definitions(io_tests PRIVATE

@@ -32,7 +32,9 @@ void expectBijective(const EnumName<E> (&table)[N], int enumerators) {
 TEST(Names, EveryTableIsOneToOne) {
     expectBijective(kMethodNames, 2);
     expectBijective(kFixedZeroKindNames, 4);
-    expectBijective(kTfFormNames, 3);
+    expectBijective(kTfFormNames, 4);
+    expectBijective(kDiscretizeMethodNames, 3);
+    expectBijective(kFrfConventionNames, 2);
     expectBijective(kInverseKindNames, 2);
     expectBijective(kInjectionNames, 2);
     expectBijective(kPaaAlgorithmNames, 3);
@@ -48,7 +50,11 @@ TEST(Names, TheFileFormatWords) {
     EXPECT_STREQ(nameOf(kTfFormNames, TfSpec::Form::ZInverse), "zinv");
     EXPECT_STREQ(nameOf(kExportFormatNames, ExportFormat::Matlab), "matlab");
     EXPECT_EQ(nameList(kMethodNames, ", ", " or "), "direct or multi");
-    EXPECT_EQ(nameList(kTfFormNames, ", ", ", ", "\""), "\"z\", \"zinv\", \"zpk\"");
+    EXPECT_EQ(nameList(kTfFormNames, ", ", ", ", "\""), "\"z\", \"zinv\", \"zpk\", \"s\"");
+    EXPECT_EQ(nameList(kDiscretizeMethodNames, ", ", ", ", "\""),
+              "\"zoh\", \"tustin\", \"matched\"");
+    EXPECT_STREQ(nameOf(kFrfConventionNames, MeasuredFrf::Convention::MagDbPhaseDeg),
+                 "mag_db_phase_deg");
 }
 
 }  // namespace
