@@ -155,6 +155,29 @@ TEST(CliLoop, MatAndCoefficientFiles) {
               0);
 }
 
+TEST(CliLoop, ContinuousPlantDiscretizedAsAskedAndSaved) {
+    QTemporaryDir dir;
+    const QString saved = dir.filePath("s.json");
+    const ProcessResult r =
+        runWaterbed({"design", "--plant", "tf(3.5e7, [1 0 0])", "--fs", "26400", "--discretize",
+                     "tustin", "--prewarp", "1000", "--band", "900", "--alpha", "0.99", "--m", "0",
+                     "--save-project", saved});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const Project p = io::loadProject(saved);
+    EXPECT_EQ(p.plant.form, TfSpec::Form::S);
+    EXPECT_EQ(p.plant.den, (std::vector<double>{1, 0, 0}));
+    EXPECT_EQ(p.plant.discretize.method, DiscretizeMethod::Tustin);
+    ASSERT_TRUE(p.plant.discretize.prewarpHz);
+    EXPECT_EQ(*p.plant.discretize.prewarpHz, 1000.0);
+    EXPECT_EQ(p.design.fs, 26400.0);
+    // Prewarp at or above fs/2 names the project field it lands in.
+    const ProcessResult bad =
+        runWaterbed({"design", "--plant", "tf(3.5e7, [1 0 0])", "--fs", "26400", "--discretize",
+                     "tustin", "--prewarp", "13200", "--band", "900", "--alpha", "0.99"});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_TRUE(bad.err.contains("plant.discretize.prewarpHz")) << bad.err.toStdString();
+}
+
 TEST(CliLoop, BadInputNamesTheOption) {
     auto bad = [](const QStringList& args, const char* needle) {
         const ProcessResult r = runWaterbed(args);
