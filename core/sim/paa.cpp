@@ -57,7 +57,8 @@ Paa::Paa(const PaaSettings& settings, double alphaPaa, double fs)
     m_rho = 1.0 - 1.0 / static_cast<double>(std::max(1, m_s.normSamples));
     m_lambda = m_s.lambdaStart;
     m_fs = fs;
-    m_traceMax = m_s.traceFactor * static_cast<double>(m_n) * std::max(m_s.f0, m_s.f0Oe);
+    m_traceMax = m_s.traceFactor * static_cast<double>(m_n) * m_s.f0;
+    m_traceMaxOe = m_s.traceFactor * static_cast<double>(m_n) * m_s.f0Oe;
     // The long-run error level must exist before a change can be detected against it.
     m_holdUntil = m_warmup + 20 * static_cast<std::int64_t>(std::max(1, m_s.switchWindow));
     startShadow();
@@ -267,8 +268,16 @@ void Paa::gainUpdate(const double* phiTheta, double err, double sign) {
         }
         trace += m_F[static_cast<std::size_t>(i * n + i)];
     }
-    if (trace > m_traceMax) {
-        const double s = m_traceMax / trace;
+    // The bound is the trace of the running algorithm's own F(0): with n > tones one direction
+    // of theta has no excitation but the sensor noise, F grows in it as lambda^-k, and a bound
+    // at the RLS gain (f0 = 100, 1000 times the output-error F(0) of 0.1 per direction: the
+    // bound was max(f0, f0Oe)) let the noise drive the unused estimate across the whole range
+    // (wafer stage, 18 / 40 / 90 Hz + a 1000 Hz guess, noise 1e-7: trace 0.4 -> 62 in 8000
+    // samples, the fourth estimate at the upper bound, thousands of projections, the DOB
+    // switched off; issue 14).
+    const double traceMax = m_oe ? m_traceMaxOe : m_traceMax;
+    if (trace > traceMax) {
+        const double s = traceMax / trace;
         for (double& f : m_F) {
             f *= s;
         }
@@ -356,21 +365,31 @@ void Paa::update(double w) {
     m_eBuf[static_cast<std::size_t>(m_pos)] = m_eBuf[static_cast<std::size_t>(m_pos + m_len)] = 0.0;
     m_ms = m_rho * m_ms + (1.0 - m_rho) * w * w;
     m_msWeight = m_rho * m_msWeight + (1.0 - m_rho);
-    if (m_k <= n2) {
-        return;  // the regressors need w(k - 2n)
-    }
+    // The output error e = A / A_alpha w (O eq. 26) and the filtered regressors run from the
+    // first sample, from rest: the histories before it are zero, which is consistent with w = 0
+    // before the PAA starts. Starting them at k = 2n + 1 on a full w history (as before) gave
+    // them an inconsistent initial state, which 1 / A(theta, alpha z^-1) amplifies: its 2n
+    // poles at radius alpha, clustered near z = 1, have an impulse-response envelope of
+    // C(k + 2n - 1, 2n - 1) alpha^k (1.6e6 at k = 62 for n = 4, alpha = 0.9). Sensor noise of
+    // 1e-7 passed through A (gain up to 2^2n at high frequencies) then made e 500 times w
+    // (-4e-2 for w ~ 8e-5) at the end of the warm-up, and the first updates threw 19.8 / 44 /
+    // 99 / 200 Hz to 45 / 45 / 130 / 186 Hz in one step (issue 14, n > tones).
+    const bool early = m_k <= n2;  // the RLS regressor needs w(k - 2n)
     // The output-error filter A/A_alpha starts from rest; adapting on its start-up transient
-    // (time constant 1/(1 - alpha)) throws theta far off. Let it settle first.
+    // (the tones switched on at k = 1; time constant 1/(1 - alpha)) throws theta far off. Let
+    // it settle first.
     const bool warm = m_k > m_warmup;
     const double ms = m_ms / m_msWeight;
     if (!(ms > 0.0)) {
-        return;  // no excitation yet: nothing to learn
+        return;  // no excitation yet: nothing to learn (e = 0 is consistent with w = 0)
     }
     const double inv = 1.0 / std::sqrt(ms);
-    m_lambda = m_s.lambdaRate * m_lambda + (1.0 - m_s.lambdaRate) * m_s.lambda;
+    if (!early) {
+        m_lambda = m_s.lambdaRate * m_lambda + (1.0 - m_s.lambdaRate) * m_s.lambda;
+    }
     const double* ap = m_alphaPow.data();
 
-    if (!m_oe) {
+    if (!m_oe && !early) {
         // RLS, O eq. (19)-(24) with v = 0 in the regressor.
         for (int i = 1; i < n; ++i) {
             m_phi[static_cast<std::size_t>(i - 1)] = (hist(i) + hist(n2 - i)) * inv;
@@ -385,7 +404,7 @@ void Paa::update(double w) {
         const double r = 1.0 - 1.0 / static_cast<double>(std::max(1, m_s.switchWindow));
         m_pe = r * m_pe + (1.0 - r) * eo * eo;
         watchForChange(eo * eo);
-    } else if (warm) {
+    } else if (m_oe) {
         // Output-error PAA with fixed compensator, O eq. (27)-(36).
         for (int i = 1; i < n; ++i) {
             m_phi[static_cast<std::size_t>(i - 1)] =
@@ -402,8 +421,10 @@ void Paa::update(double w) {
             comp += m_varphi[static_cast<std::size_t>(i)] * m_thetaC[static_cast<std::size_t>(i)];
         }
         if (m_s.oeVariant == OeVariant::FixedCompensator) {
-            gainUpdate(m_phi.data(), eo + comp, -1.0);  // O eq. (35)
-            watchForChange((eo + comp) * (eo + comp));
+            if (warm) {
+                gainUpdate(m_phi.data(), eo + comp, -1.0);  // O eq. (35)
+                watchForChange((eo + comp) * (eo + comp));
+            }
         } else {
             // de/dtheta_i = phi_i / A(theta, alpha z^-1): filter each regressor component.
             const std::size_t L = static_cast<std::size_t>(n2);
@@ -422,8 +443,10 @@ void Paa::update(double w) {
                 h[0] = f;
                 m_varphi[static_cast<std::size_t>(i)] = f;
             }
-            gainUpdate(m_varphi.data(), eo, -1.0);
-            watchForChange(eo * eo);
+            if (warm) {
+                gainUpdate(m_varphi.data(), eo, -1.0);
+                watchForChange(eo * eo);
+            }
         }
     }
 

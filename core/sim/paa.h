@@ -55,8 +55,9 @@ struct PaaSettings {
     double f0 = 100.0;
     /// Gain F(0) = f0Oe I of the output-error PAA (at the start, or when RLS hands over to it).
     double f0Oe = 0.1;
-    /// The trace of F is kept <= traceFactor * n * max(f0, f0Oe) (no gain wind-up with
-    /// lambda < 1 when the excitation vanishes).
+    /// The trace of F is kept <= traceFactor * n * f0 (RLS) or traceFactor * n * f0Oe (output
+    /// error): no gain wind-up with lambda < 1 in a direction without excitation (the
+    /// excitation vanishes, or n > tones).
     double traceFactor = 1.0;
     /// Time constant (samples) of the running RMS that normalizes w.
     int normSamples = 250;
@@ -160,7 +161,7 @@ private:
     std::int64_t m_k = 0;
     double m_ms = 0.0, m_msWeight = 0.0, m_rho;
     double m_lambda;
-    double m_traceMax = 0.0;
+    double m_traceMax = 0.0, m_traceMaxOe = 0.0;  // trace bounds of RLS / output error
     bool m_oe = false;
     std::int64_t m_switchSample = -1;
     double m_pe = 0.0, m_peCheckpoint = -1.0;

@@ -24,6 +24,7 @@ struct LongRunCase {
     std::vector<double> hz;
     double noise;
     PaaAlgorithm algorithm;
+    double extraGuessHz = 0.0;  ///< > 0: one more initial guess where there is no tone (n > tones)
 };
 
 inline const char* algorithmName(PaaAlgorithm a) {
@@ -43,6 +44,9 @@ inline std::string label(const LongRunCase& c) {
                     (c.noise > 0.0 ? "1e-7" : "0") + " tones";
     for (double f : c.hz) {
         s += " " + std::to_string(static_cast<int>(f));
+    }
+    if (c.extraGuessHz > 0.0) {
+        s += " + guess " + std::to_string(static_cast<int>(c.extraGuessHz));
     }
     return s;
 }
@@ -88,6 +92,21 @@ inline std::vector<LongRunCase> longRunMatrix(const std::string& presetName) {
     return m;
 }
 
+/// n = tones + 1 (issue 14's last case): the three tones of toneSets and one more initial guess
+/// where there is no tone (200 Hz at 2500 Hz, the measured failure: the output-error transient
+/// reached the lower end of the range and the loop detector switched the DOB off; 5 kHz at
+/// 26.4 kHz), at the papers' SNR, for the output-error PAAs (RLS is biased there anyway).
+inline std::vector<LongRunCase> extraGuessMatrix(const std::string& presetName) {
+    const double fs = presetLoop(presetName).fs;
+    const std::vector<double> hz = toneSets(fs).back();
+    const double extra = fs < 3000.0 ? 200.0 : 5000.0;
+    std::vector<LongRunCase> m;
+    for (PaaAlgorithm a : {PaaAlgorithm::OutputError, PaaAlgorithm::RlsThenOe}) {
+        m.push_back({presetName, hz, 1e-7, a, extra});
+    }
+    return m;
+}
+
 /// Baseline 3 sigma 2e-4 and sensor noise 1e-7 (the papers' SNR, O sec. 4), guesses 10 % above
 /// the tones, steady state from a quarter of the run, "last" figures over its last second.
 inline Scenario longRunScenario(const LongRunCase& c, std::int64_t samples) {
@@ -100,6 +119,9 @@ inline Scenario longRunScenario(const LongRunCase& c, std::int64_t samples) {
         t.phaseRad = 0.3 + 1.1 * static_cast<double>(i);
         s.tones.push_back(t);
         s.paa.guessHz.push_back(1.1 * c.hz[i]);
+    }
+    if (c.extraGuessHz > 0.0) {
+        s.paa.guessHz.push_back(c.extraGuessHz);
     }
     scaleTonesToBaseline3Sigma(d, s.tones, 2e-4);
     s.sensorNoiseStd = c.noise;
@@ -147,8 +169,8 @@ inline void checkLongRun(const LongRunCase& c, const SimResult& r) {
         r.projections, r.projectionsAfterSettle);
 }
 
-inline void runLongRunMatrix(const std::string& presetName, std::int64_t samples) {
-    const std::vector<LongRunCase> cases = longRunMatrix(presetName);
+inline void runCases(const std::vector<LongRunCase>& cases, std::int64_t samples) {
+    const std::string presetName = cases.front().preset;
     std::vector<Scenario> scenarios;
     for (const LongRunCase& c : cases) {
         scenarios.push_back(longRunScenario(c, samples));
@@ -158,6 +180,10 @@ inline void runLongRunMatrix(const std::string& presetName, std::int64_t samples
     for (std::size_t i = 0; i < cases.size(); ++i) {
         checkLongRun(cases[i], results[i]);
     }
+}
+
+inline void runLongRunMatrix(const std::string& presetName, std::int64_t samples) {
+    runCases(longRunMatrix(presetName), samples);
 }
 
 }  // namespace waterbed::sim::testing

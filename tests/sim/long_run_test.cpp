@@ -13,6 +13,13 @@ TEST_P(LongRun, TwoHundredThousandSamplesHoldTheReduction) {
     testing::runLongRunMatrix(GetParam(), 200'000);
 }
 
+// Issue 14, n > tones: before the fix (the output error and its filtered regressors started
+// from an inconsistent state at k = 2n + 1; the trace bound at the RLS gain) the wafer stage
+// with 18 / 40 / 90 Hz + a 200 Hz guess switched the DOB off after ~35k samples.
+TEST_P(LongRun, OneGuessMoreThanTonesHoldsTheReduction) {
+    testing::runCases(testing::extraGuessMatrix(GetParam()), 200'000);
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryPreset, LongRun, ::testing::ValuesIn(testing::longRunPresets()),
                          [](const ::testing::TestParamInfo<std::string>& i) {
                              std::string n = i.param;
