@@ -14,7 +14,8 @@ namespace waterbed::app {
 
 namespace {
 
-QJsonObject analysisJson(const LoopAnalysis& a, const std::vector<std::string>& warnings) {
+QJsonObject analysisJson(const LoopAnalysis& a, const std::vector<std::string>& warnings,
+                         const NominalInverse& inv) {
     QJsonObject baseline;
     // An infinite gain margin (the phase never crosses -180 degrees) is not a number: JSON
     // gets null plus an explicit flag.
@@ -40,6 +41,12 @@ QJsonObject analysisJson(const LoopAnalysis& a, const std::vector<std::string>& 
     o["peakSensitivity"] =
         QJsonObject{{"value", io::finiteJson(a.peakSensitivity.value, "peakSensitivity.value")},
                     {"hz", io::finiteJson(a.peakSensitivity.hz, "peakSensitivity.hz")}};
+    if (inv.fitErrorMax >= 0.0) {
+        // Issue 15: the selective inverse's relative error |z^m P F - 1| over its fit region.
+        o["inverseFit"] = QJsonObject{
+            {"maxRelativeError", io::finiteJson(inv.fitErrorMax, "inverseFit.maxRelativeError")},
+            {"rmsRelativeError", io::finiteJson(inv.fitErrorRms, "inverseFit.rmsRelativeError")}};
+    }
     QJsonArray w;
     for (const std::string& s : warnings) {
         w.append(QString::fromStdString(s));
@@ -48,7 +55,8 @@ QJsonObject analysisJson(const LoopAnalysis& a, const std::vector<std::string>& 
     return o;
 }
 
-QString analysisText(const LoopAnalysis& a, const std::vector<std::string>& warnings) {
+QString analysisText(const LoopAnalysis& a, const std::vector<std::string>& warnings,
+                     const NominalInverse& inv) {
     QString t;
     t += QStringLiteral("Closed loop with DOB (Y eq. 6): %1, max pole radius %2\n")
              .arg(a.stable ? QStringLiteral("stable") : QStringLiteral("UNSTABLE"),
@@ -67,6 +75,12 @@ QString analysisText(const LoopAnalysis& a, const std::vector<std::string>& warn
     t += QStringLiteral("Peak |S| with DOB: %1 (%2 dB) at %3 Hz\n")
              .arg(fmt(a.peakSensitivity.value), fmt(toDb(a.peakSensitivity.value)),
                   fmt(a.peakSensitivity.hz));
+    if (inv.fitErrorMax >= 0.0) {
+        t += QStringLiteral(
+                 "Selective inverse fit error |z^m P F - 1| over the region: max %1 "
+                 "(%2 dB), rms %3\n")
+                 .arg(fmt(inv.fitErrorMax), fmt(toDb(inv.fitErrorMax)), fmt(inv.fitErrorRms));
+    }
     for (const std::string& w : warnings) {
         t += QStringLiteral("warning: %1\n").arg(QString::fromStdString(w));
     }
@@ -87,10 +101,11 @@ int runAnalyze(const QStringList& args) {
     return guarded(QStringLiteral("analyze"), [&] {
         const DesignRun run = runDesign(cl, true);
         const LoopAnalysis a = analyzeLoop(run.built->loop);
-        const QJsonObject json = analysisJson(a, run.warnings);  // names any non-finite field
+        const NominalInverse& inv = run.built->inverse;
+        const QJsonObject json = analysisJson(a, run.warnings, inv);  // names non-finite fields
         const QByteArray out = cl.isSet(QStringLiteral("json"))
                                    ? jsonBytes(json)
-                                   : analysisText(a, run.warnings).toUtf8();
+                                   : analysisText(a, run.warnings, inv).toUtf8();
         writeOutput(cl.value(QStringLiteral("out")), out);
         return int{kOk};
     });

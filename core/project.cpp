@@ -24,15 +24,30 @@ BuiltProject buildProject(const Project& p) {
     BuiltProject b;
     const double fs = p.design.fs;
     const TransferFunction plant = p.plant.build("plant");
-    b.inverse = nominalInverse(plant, fs, p.inverse, "inverse");
     const int m = p.design.m;
+    switch (p.inverse.kind) {
+        case InverseRule::Kind::Given:
+            if (!p.givenInverse) {
+                throw InputError("inverse.given",
+                                 "inverse.kind = \"given\" needs inverse.given "
+                                 "(the z^-m Phat^-1 filter, num/den)");
+            }
+            b.inverse = givenInverse(plant, p.givenInverse->build("inverse.given"), m);
+            break;
+        case InverseRule::Kind::Selective:
+            b.inverse = selectiveInverse(plant, fs, m, p.inverse, "inverse");
+            break;
+        default:
+            b.inverse = nominalInverse(plant, fs, p.inverse, "inverse");
+            break;
+    }
     if (m < b.inverse.m) {
         throw InputError("design.m", "design.m = " + std::to_string(m) +
                                          " is smaller than the plant's relative degree " +
                                          std::to_string(b.inverse.m) +
                                          ": z^-m Phat^-1 would not be causal");
     }
-    if (m > b.inverse.m) {
+    if (m > b.inverse.m && !b.inverse.delayIncluded) {
         b.warnings.push_back("design.m = " + std::to_string(m) +
                              " exceeds the plant's relative degree " + std::to_string(b.inverse.m) +
                              ": the nominal inverse gets " + std::to_string(m - b.inverse.m) +

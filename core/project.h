@@ -32,6 +32,8 @@ struct Project {
     TfSpec plant;                     ///< nominal plant model P_n (source of the nominal inverse)
     std::optional<TfSpec> truePlant;  ///< plant used for mismatch analysis; default: P_n
     InverseRule inverse;
+    /// inverse.kind = Given: the user's z^-m Phat^-1 (JSON `inverse.given`, any TF form).
+    std::optional<TfSpec> givenInverse;
     TfSpec controller;
     DesignSpec design;  ///< design.fs is the project's sample rate
     friend bool operator==(const Project&, const Project&) = default;

@@ -33,7 +33,10 @@ inline constexpr EnumName<FixedZero::Kind> kFixedZeroKindNames[] = {
 inline constexpr EnumName<TfSpec::Form> kTfFormNames[] = {
     {TfSpec::Form::Z, "z"}, {TfSpec::Form::ZInverse, "zinv"}, {TfSpec::Form::Zpk, "zpk"}};
 inline constexpr EnumName<InverseRule::Kind> kInverseKindNames[] = {
-    {InverseRule::Kind::Move, "move"}, {InverseRule::Kind::Mirror, "mirror"}};
+    {InverseRule::Kind::Move, "move"},
+    {InverseRule::Kind::Mirror, "mirror"},
+    {InverseRule::Kind::Given, "given"},
+    {InverseRule::Kind::Selective, "selective"}};
 inline constexpr EnumName<sim::Injection> kInjectionNames[] = {{sim::Injection::Input, "input"},
                                                                {sim::Injection::Output, "output"}};
 inline constexpr EnumName<sim::PaaAlgorithm> kPaaAlgorithmNames[] = {

@@ -190,7 +190,8 @@ TfSpec tfFromJson(const QJsonValue& v, const std::string& path) {
     return tf;
 }
 
-InverseRule inverseFromJson(const QJsonValue& v, const std::string& path) {
+InverseRule inverseFromJson(const QJsonValue& v, const std::string& path,
+                            std::optional<TfSpec>* given) {
     ObjectReader r(v, path);
     InverseRule rule;
     if (r.has("kind")) {
@@ -198,6 +199,18 @@ InverseRule inverseFromJson(const QJsonValue& v, const std::string& path) {
     }
     rule.rho = r.number("rho", rule.rho);
     rule.matchHz = r.number("matchHz", rule.matchHz);
+    // Issue 15: the refusal tolerance, the selective fit, the given z^-m Phat^-1.
+    rule.minRelativeGain = r.number("minRelativeGain", rule.minRelativeGain);
+    rule.fitLoHz = r.number("fitLoHz", rule.fitLoHz);
+    rule.fitHiHz = r.number("fitHiHz", rule.fitHiHz);
+    if (r.has("taps")) {
+        rule.taps = r.integer("taps");
+    }
+    rule.outsideWeight = r.number("outsideWeight", rule.outsideWeight);
+    rule.ridge = r.number("ridge", rule.ridge);
+    if (r.has("given")) {
+        *given = tfFromJson(r.value("given"), path + ".given");
+    }
     r.finish();
     return rule;
 }
@@ -403,7 +416,7 @@ ProjectDocument parseUnchecked(const QByteArray& json, const QString& source) {
         p.truePlant = tfFromJson(r.value("truePlant"), "truePlant");
     }
     if (r.has("inverse")) {
-        p.inverse = inverseFromJson(r.value("inverse"), "inverse");
+        p.inverse = inverseFromJson(r.value("inverse"), "inverse", &p.givenInverse);
     }
     p.controller = tfFromJson(r.value("controller"), "controller");
     {
@@ -650,6 +663,23 @@ QJsonObject projectToJson(const Project& p) {
     inv["kind"] = nameOf(kInverseKindNames, p.inverse.kind);
     inv["rho"] = num(p.inverse.rho, "inverse.rho");
     inv["matchHz"] = num(p.inverse.matchHz, "inverse.matchHz");
+    {
+        // Issue 15 fields, written only when they say something (older files stay as they were).
+        const InverseRule d;
+        if (p.inverse.minRelativeGain != d.minRelativeGain) {
+            inv["minRelativeGain"] = num(p.inverse.minRelativeGain, "inverse.minRelativeGain");
+        }
+        if (p.inverse.kind == InverseRule::Kind::Selective) {
+            inv["fitLoHz"] = num(p.inverse.fitLoHz, "inverse.fitLoHz");
+            inv["fitHiHz"] = num(p.inverse.fitHiHz, "inverse.fitHiHz");
+            inv["taps"] = p.inverse.taps;
+            inv["outsideWeight"] = num(p.inverse.outsideWeight, "inverse.outsideWeight");
+            inv["ridge"] = num(p.inverse.ridge, "inverse.ridge");
+        }
+        if (p.givenInverse) {
+            inv["given"] = tfToJson(*p.givenInverse, "inverse.given");
+        }
+    }
     o["inverse"] = inv;
     o["controller"] = tfToJson(p.controller, "controller");
     o["design"] = designToJson(p.design);

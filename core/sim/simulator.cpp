@@ -66,7 +66,10 @@ LoopDescription LoopDescription::fromProject(const Project& p) {
     LoopDescription d;
     d.fs = b.loop.fs;
     d.design = p.design;
-    d.inverseDelay = b.inverse.m;
+    // d_r = z^-m Phat^-1 y - u(k - m) needs the m the inverse was built with: a given or
+    // selective inverse holds design.m's delay (issue 15; with the plant's relative degree 1
+    // the active-suspension run subtracted u(k - 1) from an inverse delayed by 8 samples).
+    d.inverseDelay = b.inverse.delayIncluded ? p.design.m : b.inverse.m;
     d.warnings = b.warnings;
     const std::string plantField = p.truePlant ? "truePlant" : "plant";
     d.plant = LtiCoeffs::fromTransferFunction(b.loop.plant, plantField);
@@ -100,7 +103,7 @@ LoopDescription LoopDescription::fromProject(const Project& p) {
                          "plant: the simulation needs a strictly proper nominal plant "
                          "(relative degree >= 1)");
     }
-    if (d.design.m != d.inverseDelay) {
+    if (d.design.m != d.inverseDelay && !b.inverse.delayIncluded) {
         d.warnings.push_back("design.m = " + std::to_string(d.design.m) +
                              " differs from the plant's relative degree " +
                              std::to_string(d.inverseDelay) +

@@ -122,6 +122,98 @@ TEST(NominalInverse, BadRulesNameTheField) {
     EXPECT_NO_THROW(nominalInverse(p, 1000.0, InverseRule{InverseRule::Kind::Move, 0.8, 50.0}));
 }
 
+// Issue 15: a gain match on a plant zero is refused, named, never turned into numbers.
+TEST(NominalInverse, MatchOnAPlantZeroIsRefused) {
+    // The issue's plant: a double zero at z = 1 (DC gain ~1e-17 after root finding), matched at
+    // DC; and a single zero on the circle at 100 Hz matched there.
+    const double fs = 2500.0;
+    const TransferFunction dz = TransferFunction::fromZpk({1.0, 1.0}, {0.0, 0.5, 0.6}, 1.0, "p");
+    expectField([&] { nominalInverse(dz, fs, InverseRule{}); }, "inverse.matchHz");
+    const cplx z100 = std::polar(1.0, toRad(100.0, fs));
+    const TransferFunction p100 =
+        TransferFunction::fromZpk({z100, std::conj(z100)}, {0.0, 0.5, 0.6}, 1.0, "p");
+    InverseRule at100;
+    at100.matchHz = 100.0;
+    expectField([&] { nominalInverse(p100, fs, at100); }, "inverse.matchHz");
+    // Elsewhere the same plants are fine, and a zero next to (not on) the match frequency is
+    // refused exactly when its relative gain falls below the stated tolerance.
+    InverseRule at300;
+    at300.matchHz = 300.0;
+    EXPECT_NO_THROW(nominalInverse(dz, fs, at300));
+    EXPECT_NO_THROW(nominalInverse(p100, fs, at300));
+    InverseRule near = at100;
+    near.matchHz = 100.01;  // |B| there 3.2e-6 of its peak (3.2e-7 at 100.001 Hz)
+    EXPECT_NO_THROW(nominalInverse(p100, fs, near));
+    near.minRelativeGain = 1e-4;
+    expectField([&] { nominalInverse(p100, fs, near); }, "inverse.matchHz");
+    InverseRule bad;
+    bad.minRelativeGain = 1.0;
+    expectField([&] { nominalInverse(p100, fs, bad); }, "inverse.minRelativeGain");
+}
+
+// Selective inversion (issue 15): an FIR-representable inverse is recovered exactly, the fit is
+// the weighted least-squares optimum (normal equations), and the reported error is the fit's.
+TEST(SelectiveInverse, RecoversAnFirInverseAndReportsItsError) {
+    const double fs = 800.0;
+    // P = z^-1 (1 - 0.3 z^-1) / (1 - 0.5 z^-1 + 0.2 z^-2): z^-1 P^-1 = (1 - 0.5 z^-1 +
+    // 0.2 z^-2) / (1 - 0.3 z^-1) is IIR; with the FIR plant P = z^-1 / (1 - 0.5 z^-1 + 0.2
+    // z^-2), z^-1 P^-1 = 1 - 0.5 z^-1 + 0.2 z^-2 exactly.
+    const TransferFunction fir = TransferFunction::fromX({0.0, 1.0}, {1.0, -0.5, 0.2}, "p");
+    InverseRule r;
+    r.kind = InverseRule::Kind::Selective;
+    r.fitLoHz = 45.0;
+    r.fitHiHz = 100.0;
+    r.taps = 3;
+    r.ridge = 0.0;
+    r.outsideWeight = 0.0;  // else |F P| outside the region is pulled towards 0 as well
+    const NominalInverse inv = selectiveInverse(fir, fs, 1, r);
+    const std::vector<double> want = {1.0, -0.5, 0.2};
+    const Polynomial got = inv.zmPhatInv.numX();
+    for (std::size_t i = 0; i < want.size(); ++i) {
+        EXPECT_NEAR(got[i], want[i], 1e-10) << i;
+    }
+    EXPECT_LT(inv.fitErrorMax, 1e-9);
+    EXPECT_TRUE(inv.delayIncluded);
+
+    // An IIR inverse: the error is no longer zero, and the reported max / rms are those of
+    // |z^m P F - 1| over the region (checked on a finer grid: the max is within 1 %).
+    const TransferFunction iir = TransferFunction::fromX({0.0, 1.0, -0.3}, {1.0, -0.5, 0.2}, "p");
+    r.taps = 4;
+    r.ridge = 1e-8;
+    r.outsideWeight = 1e-3;
+    const NominalInverse approx = selectiveInverse(iir, fs, 1, r);
+    double maxE = 0.0;
+    for (int k = 0; k <= 2000; ++k) {
+        const double w = toRad(45.0 + 55.0 * k / 2000.0, fs);
+        maxE = std::max(
+            maxE, std::abs(approx.zmPhatInv.evalW(w) * iir.evalW(w) * std::polar(1.0, w) - 1.0));
+    }
+    EXPECT_GT(approx.fitErrorMax, 0.0);
+    EXPECT_NEAR(approx.fitErrorMax, maxE, 0.01 * maxE);
+    EXPECT_LE(approx.fitErrorRms, approx.fitErrorMax);
+    // More taps never fit worse (the 4-tap solution is one of the 8-tap candidates).
+    r.taps = 8;
+    EXPECT_LE(selectiveInverse(iir, fs, 1, r).fitErrorRms, approx.fitErrorRms * (1 + 1e-9));
+
+    InverseRule empty = r;
+    empty.fitHiHz = 45.0;
+    expectField([&] { selectiveInverse(iir, fs, 1, empty); }, "inverse.fitHiHz");
+}
+
+TEST(GivenInverse, UsedAsGivenWhenProperAndStable) {
+    const TransferFunction p = TransferFunction::fromX({0.0, 1.0}, {1.0, -0.5}, "p");
+    const TransferFunction g = TransferFunction::fromX({1.0, -0.5}, {1.0, -0.1}, "g");
+    const NominalInverse inv = givenInverse(p, g, 1);
+    EXPECT_LT(relErr(inv.zmPhatInv.evalW(0.3), g.evalW(0.3)), 1e-15);
+    EXPECT_TRUE(inv.delayIncluded);
+    // A pole on the circle (the benchmark's published H-infinity inverse inverts the plant's
+    // double DC zero with a double pole at |z| = 1.00000002) or outside it is refused.
+    const TransferFunction integ = TransferFunction::fromX({1.0}, {1.0, -1.0}, "g");
+    expectField([&] { givenInverse(p, integ, 1); }, "inverse.given");
+    const TransferFunction outside = TransferFunction::fromX({1.0}, {1.0, -1.5}, "g");
+    expectField([&] { givenInverse(p, outside, 1); }, "inverse.given");
+}
+
 TEST(PiLead, CrossesOverAtItsFrequencyWithTheLeadCentredThere) {
     const TransferFunction p = preset("wafer-stage").plant.build("plant");
     const double fs = 2500.0, fc = 40.0, ratio = 12.0, fi = 4.0;

@@ -33,7 +33,7 @@ TEST(Names, EveryTableIsOneToOne) {
     expectBijective(kMethodNames, 2);
     expectBijective(kFixedZeroKindNames, 4);
     expectBijective(kTfFormNames, 3);
-    expectBijective(kInverseKindNames, 2);
+    expectBijective(kInverseKindNames, 4);
     expectBijective(kInjectionNames, 2);
     expectBijective(kPaaAlgorithmNames, 3);
     expectBijective(kOeVariantNames, 2);
