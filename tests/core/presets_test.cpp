@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/loop_analysis.h"
+#include "core/project.h"
 #include "core/waterbed_metrics.h"
 
 using namespace waterbed;
@@ -20,13 +21,36 @@ TEST(Presets, NamesAreUniqueAndUnknownNamesAreRefused) {
         EXPECT_FALSE(i.summary.empty());
         EXPECT_EQ(preset(i.name).name, i.name);
     }
-    EXPECT_EQ(names.size(), 9u);
+    EXPECT_EQ(names.size(), 10u);
     try {
         preset("no-such-preset");
         ADD_FAILURE() << "accepted an unknown preset";
     } catch (const InputError& e) {
         EXPECT_EQ(e.field(), "preset");
         EXPECT_NE(std::string(e.what()).find("wafer-stage"), std::string::npos) << e.what();
+    }
+}
+
+// Issue 15: the benchmark's secondary path cannot be gain-matched at DC (double zero there);
+// the preset's selective inverse is stable by construction, fits over 45-100 Hz with the
+// error docs/simulation.md quotes, and the loop with a 70 Hz band amplifies less than 1 dB.
+TEST(Presets, ActiveSuspensionSelectiveInverse) {
+    Project p = preset("active-suspension");
+    const BuiltProject b = buildProject(p);
+    EXPECT_EQ(b.loop.zmPhatInv.denX().degree(), 0);  // FIR
+    EXPECT_GT(b.inverse.fitErrorRms, 0.0);
+    EXPECT_LT(b.inverse.fitErrorRms, 0.4);
+    EXPECT_LT(b.inverse.fitErrorMax, 2.0);
+    const LoopAnalysis a = analyzeLoop(b.loop);
+    EXPECT_TRUE(a.stable);
+    EXPECT_LT(a.robustMargin.value, 1.0);
+    EXPECT_LT(20.0 * std::log10(a.peakSensitivity.value), 1.0);
+    p.inverse = InverseRule{};  // move, matched at DC: refused
+    try {
+        buildProject(p);
+        ADD_FAILURE() << "matched the gain on the double DC zero";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "inverse.matchHz");
     }
 }
 
