@@ -78,7 +78,7 @@ void addMargins(QJsonObject& o, const LoopMargins& m, const std::string& f) {
 }
 
 QJsonObject analysisJson(const LoopAnalysis& a, const std::optional<MeasuredAnalysis>& measured,
-                         const std::vector<std::string>& warnings) {
+                         const std::vector<std::string>& warnings, const NominalInverse& inv) {
     QJsonObject baseline;
     addMargins(baseline, a.baseline, "baseline");
     baseline["peakSensitivity"] =
@@ -110,6 +110,12 @@ QJsonObject analysisJson(const LoopAnalysis& a, const std::optional<MeasuredAnal
             {"peakMultiplicativeError",
              peakJson(m.peakMultiplicativeError, "value", "measured.peakMultiplicativeError")},
             {"peakModelError", peakJson(m.peakModelError, "value", "measured.peakModelError")}};
+    }
+    if (inv.fitErrorMax >= 0.0) {
+        // Issue 15: the selective inverse's relative error |z^m P F - 1| over its fit region.
+        o["inverseFit"] = QJsonObject{
+            {"maxRelativeError", io::finiteJson(inv.fitErrorMax, "inverseFit.maxRelativeError")},
+            {"rmsRelativeError", io::finiteJson(inv.fitErrorRms, "inverseFit.rmsRelativeError")}};
     }
     QJsonArray w;
     for (const std::string& s : warnings) {
@@ -150,7 +156,7 @@ QString marginsText(const LoopMargins& m) {
 }
 
 QString analysisText(const LoopAnalysis& a, const std::optional<MeasuredAnalysis>& measured,
-                     const std::vector<std::string>& warnings) {
+                     const std::vector<std::string>& warnings, const NominalInverse& inv) {
     QString t;
     t += QStringLiteral("Closed loop with DOB (Y eq. 6): %1, max pole radius %2\n")
              .arg(a.stable ? QStringLiteral("stable") : QStringLiteral("UNSTABLE"),
@@ -177,6 +183,12 @@ QString analysisText(const LoopAnalysis& a, const std::optional<MeasuredAnalysis
                       fmt(m.peakSensitivity.value), fmt(toDb(m.peakSensitivity.value)),
                       fmt(m.peakSensitivity.hz));
     }
+    if (inv.fitErrorMax >= 0.0) {
+        t += QStringLiteral(
+                 "Selective inverse fit error |z^m P F - 1| over the region: max %1 "
+                 "(%2 dB), rms %3\n")
+                 .arg(fmt(inv.fitErrorMax), fmt(toDb(inv.fitErrorMax)), fmt(inv.fitErrorRms));
+    }
     for (const std::string& w : warnings) {
         t += QStringLiteral("warning: %1\n").arg(QString::fromStdString(w));
     }
@@ -198,15 +210,16 @@ int runAnalyze(const QStringList& args) {
     return guarded(QStringLiteral("analyze"), [&] {
         const DesignRun run = runDesign(cl, true);
         const LoopAnalysis a = analyzeLoop(run.built->loop);
+        const NominalInverse& inv = run.built->inverse;
         std::optional<MeasuredAnalysis> measured;
         if (!run.built->measured.empty()) {
             measured = analyzeMeasured(run.built->loop, run.built->measured);
         }
         // names any non-finite field
-        const QJsonObject json = analysisJson(a, measured, run.warnings);
+        const QJsonObject json = analysisJson(a, measured, run.warnings, inv);
         const QByteArray out = cl.isSet(QStringLiteral("json"))
                                    ? jsonBytes(json)
-                                   : analysisText(a, measured, run.warnings).toUtf8();
+                                   : analysisText(a, measured, run.warnings, inv).toUtf8();
         saveProjectIfAsked(cl, run);
         writeOutput(cl.value(QStringLiteral("out")), out);
         return int{kOk};

@@ -42,7 +42,10 @@ inline constexpr EnumName<MeasuredFrf::Convention> kFrfConventionNames[] = {
     {MeasuredFrf::Convention::ReIm, "re_im"},
     {MeasuredFrf::Convention::MagDbPhaseDeg, "mag_db_phase_deg"}};
 inline constexpr EnumName<InverseRule::Kind> kInverseKindNames[] = {
-    {InverseRule::Kind::Move, "move"}, {InverseRule::Kind::Mirror, "mirror"}};
+    {InverseRule::Kind::Move, "move"},
+    {InverseRule::Kind::Mirror, "mirror"},
+    {InverseRule::Kind::Given, "given"},
+    {InverseRule::Kind::Selective, "selective"}};
 inline constexpr EnumName<sim::Injection> kInjectionNames[] = {{sim::Injection::Input, "input"},
                                                                {sim::Injection::Output, "output"}};
 inline constexpr EnumName<sim::PaaAlgorithm> kPaaAlgorithmNames[] = {

@@ -35,7 +35,7 @@ TEST(Names, EveryTableIsOneToOne) {
     expectBijective(kTfFormNames, 4);
     expectBijective(kDiscretizeMethodNames, 3);
     expectBijective(kFrfConventionNames, 2);
-    expectBijective(kInverseKindNames, 2);
+    expectBijective(kInverseKindNames, 4);
     expectBijective(kInjectionNames, 2);
     expectBijective(kPaaAlgorithmNames, 3);
     expectBijective(kOeVariantNames, 2);
