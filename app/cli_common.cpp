@@ -200,8 +200,9 @@ void applyWidth(const CommandLine& cl, DesignSpec& spec, std::vector<std::string
         // One alpha serves every band; the centre-independent tan formula is the honest
         // common value.
         spec.alpha = widthHzToAlphaTan(width, spec.fs);
-        // The tan formula has a solution only for widths below fs/4.
-        if (!(spec.alpha > 0.0 && spec.alpha < 1.0)) {
+        // The tan formula has a solution only for widths below fs/4 (issue 11 item 8: at
+        // exactly fs/4 rounding left alpha a hair above 0 and the width was accepted).
+        if (!(width < spec.fs / 4.0 && spec.alpha > 0.0 && spec.alpha < 1.0)) {
             throw InputError("--width", "--width = " + formatExact(width) +
                                             " Hz is out of range for several bands: allowed "
                                             "(0, fs/4) = (0, " +

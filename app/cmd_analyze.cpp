@@ -3,10 +3,13 @@
 
 #include <QJsonArray>
 #include <QJsonObject>
+#include <cmath>
+#include <string>
 
 #include "app/cli_common.h"
 #include "app/command.h"
 #include "core/decibel.h"
+#include "core/errors.h"
 #include "core/loop_analysis.h"
 #include "io/project_io.h"
 
@@ -73,6 +76,47 @@ QString analysisText(const LoopAnalysis& a, const std::vector<std::string>& warn
     return t;
 }
 
+/// Magnitudes beyond this cannot go through the analysis's products and ratios in double
+/// precision (|P| |Phat^-1| |Q| / |1 + P C| and the like): 1e150 squared is still finite.
+constexpr double kMaxComputableMagnitude = 1e150;
+
+/// After a figure came out non-finite: names the transfer function whose frequency response
+/// leaves the computable range (issue 11 item 6: a plant gain of 1e-300 made the nominal
+/// inverse 1e300 and "robustMargin.ratio is not finite" exit 1, an internal fault). Throws
+/// InputError naming it; returns if every block is within range (a genuine internal fault).
+void requireComputableScale(const DesignRun& run) {
+    const LoopModel& loop = run.built->loop;
+    const bool truePlant = run.project && run.project->truePlant;
+    struct Block {
+        const TransferFunction* tf;
+        const char* field;
+        const char* what;
+    };
+    const Block blocks[] = {{&loop.zmPhatInv, "plant", "the nominal inverse Phat^-1"},
+                            {&loop.plant, truePlant ? "truePlant" : "plant", "|P|"},
+                            {&loop.controller, "controller", "|C|"}};
+    constexpr int kPoints = 512;
+    for (const Block& b : blocks) {
+        for (int i = 0; i < kPoints; ++i) {
+            // Log-spaced from 1e-5 fs to the Nyquist frequency.
+            const double w =
+                3.14159265358979323846 * std::pow(10.0, -5.0 * (1.0 - i / (kPoints - 1.0)));
+            const double mag = std::abs(b.tf->evalW(w));
+            const bool zeroOk = b.tf == &loop.controller;  // C = 0: the open baseline loop
+            if (!std::isfinite(mag) || mag > kMaxComputableMagnitude ||
+                (mag < 1.0 / kMaxComputableMagnitude && !(zeroOk && mag == 0.0))) {
+                throw InputError(
+                    b.field,
+                    std::string(b.field) + ": " + b.what + " reaches " +
+                        (std::isfinite(mag) ? fmt(mag).toStdString() : std::string("infinity")) +
+                        " at " + fmt(w / (2.0 * 3.14159265358979323846) * loop.fs).toStdString() +
+                        " Hz; the analysis needs every block's magnitude within [1e-150, 1e150] "
+                        "(rescale the units of the plant or the controller)");
+            }
+        }
+    }
+}
+
 int runAnalyze(const QStringList& args) {
     CommandLine cl(QStringLiteral("analyze"),
                    QStringLiteral("Analyzes the loop P, C, Q: stability, margins, robust "
@@ -87,7 +131,13 @@ int runAnalyze(const QStringList& args) {
     return guarded(QStringLiteral("analyze"), [&] {
         const DesignRun run = runDesign(cl, true);
         const LoopAnalysis a = analyzeLoop(run.built->loop);
-        const QJsonObject json = analysisJson(a, run.warnings);  // names any non-finite field
+        QJsonObject json;
+        try {
+            json = analysisJson(a, run.warnings);  // names any non-finite field
+        } catch (const NumericError&) {
+            requireComputableScale(run);  // bad input: InputError naming the block
+            throw;
+        }
         const QByteArray out = cl.isSet(QStringLiteral("json"))
                                    ? jsonBytes(json)
                                    : analysisText(a, run.warnings).toUtf8();

@@ -4,13 +4,14 @@
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QStringList>
+#include <optional>
 
 #include "app/cli_common.h"
 #include "app/command.h"
 #include "core/errors.h"
-#include "core/sim/adaptation_error.h"
 #include "core/sim/default_scenario.h"
 #include "core/sim/simulator.h"
+#include "io/atomic_file.h"
 #include "io/names.h"
 #include "io/project_io.h"
 #include "io/sim_csv.h"
@@ -88,17 +89,38 @@ QJsonObject resultJson(const SimResult& r, const std::vector<std::string>& warni
     return o;
 }
 
-/// The one CSV layout of io/sim_csv.h, to `path` ("-": standard output).
-void writeCsv(const SimResult& r, const Scenario& s, const QString& path) {
-    const std::vector<double> e = sim::adaptationError(r, s.paa.alpha);
-    if (path == QLatin1String("-")) {
-        QByteArray bytes;
-        io::renderSimulationCsv(r, e, [&bytes](const QByteArray& chunk) { bytes += chunk; });
-        writeOutput(path, bytes, "--csv");
-        return;
+/// `--csv OUT` ("-": standard output): the one CSV layout of io/sim_csv.h, streamed while the
+/// run is computed (issue 11 item 4: nothing per-sample is held, so the run's length is bounded
+/// by the sample limit only, not by memory). A file is written through the atomic writer and
+/// committed only after the run finished: on any error the old file is kept.
+class CsvOutput {
+public:
+    CsvOutput(const QString& path, double alphaPaa)
+        : m_toStdout(path == QLatin1String("-")),
+          m_stream(alphaPaa, [this](const QByteArray& chunk) { write(chunk); }) {
+        if (!m_toStdout) {
+            withOption("--csv", [&] { m_file.emplace(path); });  // refuses a bad path up front
+        }
     }
-    withOption("--csv", [&] { io::writeSimulationCsv(r, e, path); });
-}
+    sim::TraceSink* sink() { return &m_stream; }
+    void commit() {
+        if (m_file) {
+            withOption("--csv", [&] { m_file->commit(); });
+        }
+    }
+
+private:
+    void write(const QByteArray& chunk) {
+        if (m_toStdout) {
+            writeOutput(QString(), chunk, "--csv");
+        } else {
+            withOption("--csv", [&] { m_file->write(chunk); });
+        }
+    }
+    bool m_toStdout;
+    std::optional<io::AtomicFile> m_file;
+    io::SimulationCsvStream m_stream;
+};
 
 QString resultText(const SimResult& r, const std::vector<std::string>& warnings) {
     QString t;
@@ -155,6 +177,10 @@ void addSimulateOptions(CommandLine& cl) {
                   QStringLiteral("Broadband noise at the plant input (std)."),
                   QStringLiteral("STD")});
     cl.addOption({QStringLiteral("seconds"), QStringLiteral("Length of the run (default 10)."),
+                  QStringLiteral("S")});
+    cl.addOption({QStringLiteral("preroll"),
+                  QStringLiteral("Seconds the loop runs before the DOB switches on (default 0.5; "
+                                 "counted against the sample limit)."),
                   QStringLiteral("S")});
     cl.addOption({QStringLiteral("settle"),
                   QStringLiteral("Start of the steady-state window (default 2)."),
@@ -219,6 +245,9 @@ Scenario scenarioFromOptions(const CommandLine& cl, const DesignRun& run,
     if (cl.isSet(QStringLiteral("seconds"))) {
         s.seconds = optionDouble(cl, QStringLiteral("seconds"));
     }
+    if (cl.isSet(QStringLiteral("preroll"))) {
+        s.prerollSeconds = optionDouble(cl, QStringLiteral("preroll"));
+    }
     if (cl.isSet(QStringLiteral("settle"))) {
         s.settleSeconds = optionDouble(cl, QStringLiteral("settle"));
     }
@@ -271,7 +300,16 @@ int runSimulate(const QStringList& args) {
         const DesignRun run = runDesign(cl, true);
         const sim::LoopDescription desc = sim::LoopDescription::fromProject(*run.project);
         const Scenario s = scenarioFromOptions(cl, run, desc);
-        const SimResult r = sim::simulate(desc, s);
+        // Only the metrics' running state is kept (issue 11 item 4); --csv streams every sample.
+        sim::SimOptions opt;
+        opt.recordSeries = false;
+        opt.recordOutputs = false;
+        std::optional<CsvOutput> csv;
+        if (cl.isSet(QStringLiteral("csv"))) {
+            csv.emplace(cl.value(QStringLiteral("csv")), s.paa.alpha);
+            opt.sink = csv->sink();
+        }
+        const SimResult r = sim::simulate(desc, s, opt);
         std::vector<std::string> warnings = run.warnings;
         for (const std::string& w : r.warnings) {
             if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) {
@@ -279,8 +317,8 @@ int runSimulate(const QStringList& args) {
             }
         }
         const QJsonObject json = resultJson(r, warnings);  // names any non-finite figure
-        if (cl.isSet(QStringLiteral("csv"))) {
-            writeCsv(r, s, cl.value(QStringLiteral("csv")));
+        if (csv) {
+            csv->commit();
         }
         writeOutput(QString(), cl.isSet(QStringLiteral("json")) ? jsonBytes(json)
                                                                 : resultText(r, warnings).toUtf8());

@@ -4,7 +4,29 @@
 
 namespace waterbed {
 
+namespace {
+
+void requireDegree(const std::string& field, std::size_t count, bool coefficients) {
+    const std::size_t limit = static_cast<std::size_t>(kMaxTfDegree) + (coefficients ? 1 : 0);
+    if (count > limit) {
+        throw InputError(field, field + " has " + std::to_string(count) +
+                                    (coefficients ? " coefficients" : " entries") +
+                                    ": allowed at most " + std::to_string(limit) + " (degree " +
+                                    std::to_string(kMaxTfDegree) + ")");
+    }
+}
+
+}  // namespace
+
 TransferFunction TfSpec::build(const std::string& field, bool allowZero) const {
+    // Checked first: root finding is cubic in the degree (issue 11 item 3).
+    if (form == Form::Zpk) {
+        requireDegree(field + ".zeros", zeros.size(), false);
+        requireDegree(field + ".poles", poles.size(), false);
+    } else {
+        requireDegree(field + ".num", num.size(), true);
+        requireDegree(field + ".den", den.size(), true);
+    }
     switch (form) {
         case Form::Z:
             return TransferFunction::fromZ(num, den, field, allowZero);

@@ -13,6 +13,13 @@
 
 namespace waterbed {
 
+/// The highest degree of a transfer function's numerator or denominator (coefficients beyond
+/// degree + 1, or more zeros or poles, are refused). Physical plant and controller models are of
+/// degree ~2-30 (a wafer stage with a dozen resonances is ~30); 100 leaves ample room, and keeps
+/// every root finding and analysis of a project well under a second (issue 11 item 3: the dense
+/// eigen-solver took 13.7 s at degree 180 and minutes at 1000).
+inline constexpr int kMaxTfDegree = 100;
+
 /// How a transfer function was entered; kept so that saving writes back what the user typed.
 struct TfSpec {
     enum class Form { Z, ZInverse, Zpk };
@@ -22,7 +29,8 @@ struct TfSpec {
     double k = 1.0;                  ///< Zpk gain
     friend bool operator==(const TfSpec&, const TfSpec&) = default;
 
-    /// @throws InputError naming `field`. `allowZero` admits a zero numerator (controller C = 0).
+    /// @throws InputError naming `field` (".num", ".zeros", ... beyond kMaxTfDegree). `allowZero`
+    /// admits a zero numerator (controller C = 0).
     TransferFunction build(const std::string& field, bool allowZero = false) const;
 };
 

@@ -5,6 +5,8 @@ add_library(waterbed_io STATIC
   project_io.cpp
   export.cpp
   sim_csv.cpp
+  json_text.cpp
+  number_text.cpp
 )
 target_include_directories(waterbed_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(waterbed_io PUBLIC waterbed_core waterbed_sim Qt6::Core)

@@ -11,6 +11,8 @@
 
 #include "core/errors.h"
 #include "io/atomic_file.h"
+#include "io/json_text.h"
+#include "io/number_text.h"
 #include "io/project_io.h"
 
 namespace waterbed::io {
@@ -23,14 +25,13 @@ void requireFiniteOutput(double v, const std::string& field) {
     }
 }
 
-/// %.17g: the shortest fixed digit count that reads back as the same double.
+/// The shortest text that reads back as the same double, spelled as the JSON export spells it
+/// (io/number_text.h; issue 12 item 9: %.17g wrote alpha = 0.99 as 0.98999999999999999).
 std::string exact(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
+    return shortestDouble(v);
 }
 
-/// A C floating literal: %.17g plus ".0" where the text would otherwise be an integer.
+/// A C floating literal: exact() plus ".0" where the text would otherwise be an integer.
 std::string cDouble(double v) {
     std::string s = exact(v);
     if (s.find_first_of(".eE") == std::string::npos) {
@@ -39,11 +40,9 @@ std::string cDouble(double v) {
     return s;
 }
 
-/// A C float literal with 9 significant digits (round-trip exact for float).
+/// A C float literal: the shortest digits that read back as the same float.
 std::string cFloat(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(static_cast<float>(v)));
-    std::string s = buf;
+    std::string s = shortestFloat(static_cast<float>(v));
     if (s.find_first_of(".eE") == std::string::npos) {
         s += ".0";
     }
@@ -155,9 +154,9 @@ QByteArray renderJson(const ExportBundle& b) {
         warnings.append(QString::fromStdString(w));
     }
     root["warnings"] = warnings;
-    // QJsonDocument writes the shortest digits that read back as the same double: as exact as
-    // %.17g (tests/io/export_test.cpp compares bit for bit).
-    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+    // The shortest digits that read back as the same double (tests/io/export_test.cpp compares
+    // bit for bit), numeric arrays on one line (io/json_text.h).
+    return jsonText(root);
 }
 
 // ---- text formats ---------------------------------------------------------------------------

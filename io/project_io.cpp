@@ -1,6 +1,7 @@
 #include "io/project_io.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonParseError>
@@ -11,6 +12,7 @@
 
 #include "core/errors.h"
 #include "io/atomic_file.h"
+#include "io/json_text.h"
 #include "io/names.h"
 
 namespace waterbed::io {
@@ -427,12 +429,34 @@ ProjectDocument parseUnchecked(const QByteArray& json, const QString& source) {
 }
 
 QByteArray readProjectFile(const QString& path) {
+    const std::string prefix = "cannot read project file " + path.toStdString() + ": ";
+    // Checked before open(): opening a FIFO for reading blocks until a writer appears.
+    const QFileInfo info(path);
+    if (info.exists() && !info.isFile()) {
+        throw IoError(prefix + (info.isDir() ? "it is a directory" : "not a regular file") +
+                      "; a project file must be a regular file");
+    }
+    const auto tooLarge = [&] {
+        return IoError(prefix + "larger than the limit of " +
+                       std::to_string(kMaxProjectFileBytes >> 20) +
+                       " MiB for a project file (a project is a few KiB)");
+    };
+    if (info.exists() && info.size() > kMaxProjectFileBytes) {
+        throw tooLarge();
+    }
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
-        throw IoError("cannot read project file " + path.toStdString() + ": " +
-                      f.errorString().toStdString());
+        throw IoError(prefix + f.errorString().toStdString());
     }
-    return f.readAll();
+    // Bounded even if the file grows or was swapped after the check.
+    QByteArray bytes = f.read(kMaxProjectFileBytes + 1);
+    if (f.error() != QFileDevice::NoError) {
+        throw IoError(prefix + f.errorString().toStdString());
+    }
+    if (bytes.size() > kMaxProjectFileBytes) {
+        throw tooLarge();
+    }
+    return bytes;
 }
 
 }  // namespace
@@ -474,7 +498,7 @@ QByteArray serializeProjectDocument(const ProjectDocument& d) {
     if (d.scenario) {
         o["simulation"] = scenarioToJson(*d.scenario);
     }
-    return QJsonDocument(o).toJson(QJsonDocument::Indented);
+    return jsonText(o);
 }
 
 void saveProjectDocument(const ProjectDocument& d, const QString& path) {
@@ -545,6 +569,7 @@ sim::Scenario scenarioFromJson(const QJsonObject& o, const std::string& path) {
     }
     s.settleSeconds = r.number("settleSeconds", s.settleSeconds);
     s.prerollSeconds = r.number("prerollSeconds", s.prerollSeconds);
+    s.lastSeconds = r.number("lastSeconds", s.lastSeconds);
     if (r.has("seed")) {
         const double n = r.number("seed");
         // JSON numbers are doubles: integers are exact up to 2^53.
@@ -576,6 +601,8 @@ sim::Scenario scenarioFromJson(const QJsonObject& o, const std::string& path) {
         }
         p.prefilterLoHz = a.number("prefilterLoHz", p.prefilterLoHz);
         p.prefilterHiHz = a.number("prefilterHiHz", p.prefilterHiHz);
+        p.resetRatio = a.number("resetRatio", p.resetRatio);
+        p.resetFloor = a.number("resetFloor", p.resetFloor);
         a.finish();
     }
     r.finish();
@@ -614,6 +641,7 @@ QJsonObject scenarioToJson(const sim::Scenario& s) {
     o["samples"] = static_cast<double>(s.samples);
     o["settleSeconds"] = num(s.settleSeconds, p + ".settleSeconds");
     o["prerollSeconds"] = num(s.prerollSeconds, p + ".prerollSeconds");
+    o["lastSeconds"] = num(s.lastSeconds, p + ".lastSeconds");
     o["seed"] = static_cast<double>(s.seed);
     const sim::PaaSettings& a = s.paa;
     QJsonObject po;
@@ -628,6 +656,8 @@ QJsonObject scenarioToJson(const sim::Scenario& s) {
     po["qUpdateInterval"] = a.qUpdateInterval;
     po["prefilterLoHz"] = num(a.prefilterLoHz, p + ".paa.prefilterLoHz");
     po["prefilterHiHz"] = num(a.prefilterHiHz, p + ".paa.prefilterHiHz");
+    po["resetRatio"] = num(a.resetRatio, p + ".paa.resetRatio");
+    po["resetFloor"] = num(a.resetFloor, p + ".paa.resetFloor");
     o["paa"] = po;
     return o;
 }
@@ -659,7 +689,7 @@ QJsonObject projectToJson(const Project& p) {
 QByteArray serializeProject(const Project& p) {
     // QJsonDocument writes doubles in the shortest form that reads back exactly
     // (tests/io/project_io_test.cpp checks the round trip bit for bit).
-    return QJsonDocument(projectToJson(p)).toJson(QJsonDocument::Indented);
+    return jsonText(projectToJson(p));
 }
 
 void saveProject(const Project& p, const QString& path) {

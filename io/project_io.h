@@ -25,6 +25,12 @@ namespace waterbed::io {
 inline constexpr const char* kProjectFormat = "waterbed-project";
 inline constexpr int kProjectVersion = 1;
 
+/// The largest project file read (bytes). A real project is a few kilobytes (the largest preset
+/// is under 4 KiB, and a transfer function of the maximum degree a few more): 16 MiB leaves room
+/// for anything written by hand or by a script, and a larger file, a device (/dev/zero) or a
+/// FIFO is refused before it is read, never read until memory runs out (issue 11 item 4).
+inline constexpr qint64 kMaxProjectFileBytes = qint64{16} << 20;
+
 /// `v` as a JSON number. @throws NumericError naming `field` if `v` is not finite.
 QJsonValue finiteJson(double v, const std::string& field);
 
@@ -59,7 +65,9 @@ LoadedProject parseLoadedProject(const QByteArray& json,
 /// parseLoadedProject without the build. @throws InputError
 ProjectDocument parseProjectDocument(const QByteArray& json,
                                      const QString& source = QStringLiteral("project"));
-/// Reads and parses a project file. @throws InputError, IoError
+/// Reads and parses a project file. Only a regular file of at most kMaxProjectFileBytes is read;
+/// anything else (a directory, a device, a FIFO, a larger file) is an IoError naming the path
+/// and the reason. @throws InputError, IoError
 LoadedProject loadProjectFile(const QString& path);
 /// loadProjectFile without the build. @throws InputError, IoError
 ProjectDocument loadProjectDocument(const QString& path);

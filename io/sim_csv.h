@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/sim/simulator.h"
+#include "core/sim/trace.h"
 
 namespace waterbed::io {
 
@@ -34,5 +35,34 @@ void renderSimulationCsv(const sim::SimResult& r, const std::vector<double>& ada
 /// @throws NumericError (nothing written), IoError (naming the path; the old file intact)
 std::size_t writeSimulationCsv(const sim::SimResult& r, const std::vector<double>& adaptationError,
                                const QString& path);
+
+/// The same CSV as renderSimulationCsv of a run that recorded its series, written while the run
+/// is computed (SimOptions::sink) in bounded memory, whatever its length (issue 11 item 4): the
+/// columns of the recorded layout, e (O eq. 25) computed along as sim::adaptationError computes
+/// it, numbers %.15g, chunks of about 1 MiB handed to `sink` (which may throw: the run stops).
+/// A non-finite value stops the run with NumericError naming its column and time; what `sink`
+/// received before stays received (a file written through AtomicFile is then never committed,
+/// so the old file is kept).
+class SimulationCsvStream : public sim::TraceSink {
+public:
+    /// `alphaPaa`: the alpha of the adaptation's A(theta, alpha z^-1) (PaaSettings::alpha). The
+    /// order n is the number of theta_ channels begin() is given.
+    SimulationCsvStream(double alphaPaa, std::function<void(const QByteArray&)> sink);
+    void begin(const std::vector<std::string>& names) override;
+    void sample(double t, const double* values) override;
+    void end() override;
+    std::size_t rows() const { return m_rows; }
+
+private:
+    std::function<void(const QByteArray&)> m_sink;
+    double m_alpha;
+    std::size_t m_n = 0;
+    std::vector<QByteArray> m_names;  // the CSV's columns, e last
+    std::vector<double> m_alphaPow, m_c;
+    std::vector<double> m_w, m_e;  // w(k), w(k-1), ... and e(k-1), e(k-2), ... (2n each)
+    std::size_t m_lags = 0;        // samples since the start or the last restart of e, at most 2n
+    std::size_t m_rows = 0;
+    QByteArray m_buf;
+};
 
 }  // namespace waterbed::io

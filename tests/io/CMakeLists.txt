@@ -8,6 +8,8 @@ add_executable(io_tests
   project_io_test.cpp
   export_test.cpp
   sim_csv_test.cpp
+  number_text_test.cpp
+  json_text_test.cpp
   names_test.cpp
   atomic_file_test.cpp
 )

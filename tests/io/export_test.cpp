@@ -5,6 +5,7 @@
 // the core's frequency response.
 
 #include "io/export.h"
+#include "io/number_text.h"
 
 #include <gtest/gtest.h>
 
@@ -269,7 +270,8 @@ TEST(Export, MatlabArraysReadBackExactly) {
             }
         }
         EXPECT_TRUE(text.contains(QStringLiteral("Ts = ") +
-                                  QString::asprintf("%.17g", 1.0 / c.bundle.spec.fs) + ";"));
+                                  QString::fromStdString(shortestDouble(1.0 / c.bundle.spec.fs)) +
+                                  ";"));
         for (const ExportFilter& f : c.bundle.filters) {
             EXPECT_EQ(vectors[f.matlabName + "_num"], f.num.coeffs()) << f.id;
             EXPECT_EQ(vectors[f.matlabName + "_den"], f.den.coeffs()) << f.id;
@@ -449,6 +451,26 @@ TEST(Export, CHeaderCompilesAndReproducesTheResponse) {
                     EXPECT_LT(relErr(hf, ref), 2e-2) << "float q at w = " << w;
                 }
             }
+        }
+    }
+}
+
+// Issue 12 item 9: the text exports wrote alpha = 0.98999999999999999 (%.17g) while the JSON
+// wrote 0.99; every format now spells a number the same shortest way.
+TEST(Export, NumbersAreTheShortestRoundTripTextInEveryFormat) {
+    Project p = preset("wafer-stage");
+    p.design.alpha = 0.99;
+    p.design.beta = 0.999;
+    BuiltProject b = buildProject(p);
+    const ExportBundle bundle = makeExportBundle(p.name, b.loop.q, b.inverse, b.warnings);
+    for (const ExportFormat f : {ExportFormat::Json, ExportFormat::Csv, ExportFormat::Matlab,
+                                 ExportFormat::Python, ExportFormat::C}) {
+        SCOPED_TRACE(static_cast<int>(f));
+        const QByteArray text = renderExport(bundle, f);
+        EXPECT_FALSE(text.contains("0.98999999999999999")) << text.toStdString();
+        EXPECT_FALSE(text.contains("0.99899999999999999")) << text.toStdString();
+        if (f != ExportFormat::Json) {
+            EXPECT_TRUE(text.contains("alpha = 0.99")) << text.toStdString();
         }
     }
 }

@@ -91,5 +91,57 @@ TEST(SimCsv, NonFiniteValueIsRefusedAndNothingWritten) {
     EXPECT_EQ(calls, 0);  // standard output gets nothing either
 }
 
+// Issue 11 item 4: `waterbed simulate --csv` streams the run (SimulationCsvStream as the
+// simulator's sink) instead of recording it; the file must be the recorded run's CSV byte for
+// byte, e (O eq. 25) included.
+TEST(SimCsv, StreamedCsvIsTheRecordedCsv) {
+    const sim::SimResult recorded = shortRun(true);
+    QByteArray expected;
+    renderSimulationCsv(recorded, sim::adaptationError(recorded, 0.9),
+                        [&expected](const QByteArray& chunk) { expected += chunk; });
+
+    QByteArray streamed;
+    int chunks = 0;
+    SimulationCsvStream stream(0.9, [&](const QByteArray& chunk) {
+        streamed += chunk;
+        ++chunks;
+    });
+    sim::Scenario s;
+    sim::Tone t;
+    t.hz = 40.0;
+    t.amplitude = 1e-3;
+    s.tones = {t, t};
+    s.tones[1].hz = 90.0;
+    s.seconds = 0.2;
+    s.settleSeconds = 0.1;
+    s.prerollSeconds = 0.0;
+    sim::SimOptions o;
+    o.recordSeries = false;
+    o.recordOutputs = false;
+    o.sink = &stream;
+    const sim::SimResult r =
+        sim::simulate(sim::LoopDescription::fromProject(preset("wafer-stage")), s, o);
+    EXPECT_TRUE(r.y.empty());
+    EXPECT_EQ(stream.rows(), recorded.y.size());
+    EXPECT_GE(chunks, 1);
+    EXPECT_EQ(streamed, expected);
+}
+
+TEST(SimCsv, StreamRefusesANonFiniteValueNamingItsColumn) {
+    int calls = 0;
+    SimulationCsvStream stream(0.9, [&calls](const QByteArray&) { ++calls; });
+    stream.begin(sim::traceChannelNames(1, 1));
+    std::vector<double> row(9, 0.5);
+    stream.sample(0.0, row.data());
+    row[4] = std::numeric_limits<double>::infinity();
+    try {
+        stream.sample(0.001, row.data());
+        FAIL() << "infinity written";
+    } catch (const NumericError& e) {
+        EXPECT_NE(std::string(e.what()).find("d_hat at t = 0.001"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(calls, 0);
+}
+
 }  // namespace
 }  // namespace waterbed::io
