@@ -13,6 +13,9 @@ endif()
 option(WATERBED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WATERBED_WITH_QT "Build the Qt front end (app/); OFF builds and tests core/ alone" ON)
 option(WATERBED_BENCH "Build the Google Benchmark programs in bench/" ON)
+# .ci/fuzz: link tests/fuzz/ with libFuzzer (clang; the libraries then need
+# -fsanitize=fuzzer-no-link in CMAKE_CXX_FLAGS). OFF: the fuzz targets replay their corpus.
+option(WATERBED_FUZZ "Link the tests/fuzz targets with libFuzzer (clang)" OFF)
 include(CTest)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Werror)
