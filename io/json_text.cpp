@@ -28,7 +28,7 @@ QByteArray numberText(const QJsonValue& v) {
 }
 
 bool isNumberArray(const QJsonArray& a) {
-    for (const QJsonValue& v : a) {
+    for (const auto& v : a) {
         if (!v.isDouble()) {
             return false;
         }
@@ -128,7 +128,7 @@ public:
     }
 
 private:
-    static QByteArray indent(int depth) { return QByteArray(4 * depth, ' '); }
+    static QByteArray indent(int depth) { return QByteArray(qsizetype{4} * depth, ' '); }
     QByteArray m_out;
 };
 

@@ -71,7 +71,7 @@ void appendShortestDouble(std::string& out, double v) {
             out.append(digits, static_cast<std::size_t>(n));
             out.append(static_cast<std::size_t>(x + 1 - n), '0');
         } else {
-            out.append(digits, static_cast<std::size_t>(x + 1));
+            out.append(digits, static_cast<std::size_t>(x) + 1);
             out += '.';
             out.append(digits + x + 1, static_cast<std::size_t>(n - x - 1));
         }
