@@ -15,6 +15,13 @@
 
 namespace waterbed {
 
+/// The highest degree of a transfer function's numerator or denominator (coefficients beyond
+/// degree + 1, or more zeros or poles, are refused). Physical plant and controller models are of
+/// degree ~2-30 (a wafer stage with a dozen resonances is ~30); 100 leaves ample room, and keeps
+/// every root finding and analysis of a project well under a second (issue 11 item 3: the dense
+/// eigen-solver took 13.7 s at degree 180 and minutes at 1000).
+inline constexpr int kMaxTfDegree = 100;
+
 /// How a transfer function was entered; kept so that saving writes back what the user typed.
 struct TfSpec {
     /// S: continuous time, discretized at the project's fs (core/continuous.h).
@@ -29,8 +36,9 @@ struct TfSpec {
     int delaySamples = 0;            ///< any form: an extra z^-delaySamples, 0..kMaxDelaySamples
     friend bool operator==(const TfSpec&, const TfSpec&) = default;
 
-    /// @throws InputError naming `field`. `allowZero` admits a zero numerator (controller C = 0).
-    /// Form S needs the sample rate: use the overload with fs (this one refuses it).
+    /// @throws InputError naming `field` (".num", ".zeros", ... beyond kMaxTfDegree). `allowZero`
+    /// admits a zero numerator (controller C = 0). Form S needs the sample rate: use the overload
+    /// with fs (this one refuses it).
     TransferFunction build(const std::string& field, bool allowZero = false) const;
     /// Any form at the sample rate `fs` (form S is discretized, the delay applied). Notes such as
     /// an aliased continuous root are appended to `warnings` when it is given.

@@ -7,6 +7,8 @@ add_library(waterbed_io STATIC
   sim_csv.cpp
   loop_import.cpp
   mat_import.cpp
+  json_text.cpp
+  number_text.cpp
 )
 # .mat import (issue 13): Debian's libmatio-dev, built with HDF5, so v7.3 files load too.
 find_package(PkgConfig REQUIRED)
