@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstring>
 #include <memory>
+#include <vector>
 
 #include "app/cli_common.h"
 #include "app/command.h"
@@ -61,6 +62,45 @@ bool canShowWindow() {
            qEnvironmentVariableIsSet("WAYLAND_DISPLAY");
 }
 
+/// The design windows: one per file, or one on the wafer-stage preset. Each file's own recovery
+/// (a newer autosaved copy of it) is offered when it opens; untitled work a crashed session left
+/// behind is offered at every start, in a window of its own when files were given.
+int runWindows(const QStringList& files) {
+    struct Window {
+        std::unique_ptr<waterbed::ui::DesignDocument> doc;
+        std::unique_ptr<waterbed::ui::MainWindow> window;
+    };
+    std::vector<Window> windows;
+    const auto addWindow = [&windows] {
+        Window w;
+        w.doc = std::make_unique<waterbed::ui::DesignDocument>(waterbed::preset("wafer-stage"));
+        w.window = std::make_unique<waterbed::ui::MainWindow>(w.doc.get());
+        windows.push_back(std::move(w));
+        return windows.back().window.get();
+    };
+    if (files.isEmpty()) {
+        waterbed::ui::MainWindow* w = addWindow();
+        w->show();
+        w->files()->offerRecovery();
+    } else {
+        for (const QString& f : files) {
+            waterbed::ui::MainWindow* w = addWindow();
+            w->show();
+            // A bad file leaves the preset open and says why in a message box.
+            w->files()->openFile(f);
+        }
+        if (windows.front().window->files()->hasUntitledRecovery()) {
+            waterbed::ui::MainWindow* w = addWindow();
+            if (w->files()->offerUntitledRecovery()) {
+                w->show();
+            } else {
+                windows.pop_back();
+            }
+        }
+    }
+    return QCoreApplication::exec();
+}
+
 }  // namespace
 
 int main(int argc, char* argv[]) {
@@ -68,10 +108,25 @@ int main(int argc, char* argv[]) {
     // Commands that draw widgets: they run on a QApplication, offscreen unless told otherwise.
     const char* name = commandName(argc, argv);
     const bool render = std::strcmp(name, "render") == 0 || std::strcmp(name, "bench-ui") == 0;
-    // `waterbed FILE`: a project file (not a command name) opens the window on it.
-    const bool fileArgument = argc == 2 && argv[1][0] != '-' &&
-                              !waterbed::app::findCommand(QString::fromLocal8Bit(argv[1])) &&
-                              QFileInfo(QString::fromLocal8Bit(argv[1])).isFile();
+    // `waterbed FILE...`: project files (no command name, no option) open the window, one window
+    // per file (the desktop entry's %F passes several). An argument that names no command but
+    // looks like a file ("x.json", a path, an existing file) is a file: if it is missing, say so
+    // (issue 12 item 7) rather than "unknown command".
+    QStringList fileArgs;
+    if (argc >= 2 && !waterbed::app::findCommand(QString::fromLocal8Bit(argv[1]))) {
+        for (int i = 1; i < argc; ++i) {
+            const QString a = QString::fromLocal8Bit(argv[i]);
+            const bool looksLikeFile = QFileInfo::exists(a) ||
+                                       a.endsWith(QLatin1String(".json"), Qt::CaseInsensitive) ||
+                                       a.contains(QLatin1Char('/'));
+            if (a.startsWith(QLatin1Char('-')) || !looksLikeFile) {
+                fileArgs.clear();
+                break;
+            }
+            fileArgs << a;
+        }
+    }
+    const bool fileArgument = !fileArgs.isEmpty();
     const bool gui = (argc == 1 || fileArgument) && canShowWindow();
     if (render && !qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -109,22 +164,24 @@ int main(int argc, char* argv[]) {
         printOut(QStringLiteral("waterbed %1").arg(QCoreApplication::applicationVersion()));
         return kOk;
     }
-    if (gui) {
-        waterbed::ui::DesignDocument doc(waterbed::preset("wafer-stage"));
-        waterbed::ui::MainWindow window(&doc);
-        window.show();
-        if (fileArgument) {
-            // A bad file leaves the preset open and says why in a message box.
-            window.files()->openFile(QString::fromLocal8Bit(argv[1]));
-        } else {
-            window.files()->offerRecovery();
+    for (const QString& f : fileArgs) {
+        const QFileInfo fi(f);
+        if (!fi.exists()) {
+            printError(QStringLiteral("waterbed: %1: the file does not exist").arg(f));
+            return kBadInput;
         }
-        return QCoreApplication::exec();
+        if (!fi.isFile()) {
+            printError(QStringLiteral("waterbed: %1: not a regular file").arg(f));
+            return kBadInput;
+        }
+    }
+    if (gui) {
+        return runWindows(fileArgs);
     }
     if (fileArgument) {
         printError(QStringLiteral("waterbed: cannot open a window on %1: no display (use a "
                                   "subcommand, e.g. `waterbed analyze --project %1`)")
-                       .arg(QString::fromLocal8Bit(argv[1])));
+                       .arg(fileArgs.constFirst()));
         return kFailure;
     }
     const QStringList positional = parser.positionalArguments();

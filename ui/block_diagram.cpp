@@ -82,6 +82,13 @@ BlockDiagram::BlockDiagram(DesignDocument* doc, QWidget* parent)
         updateInfo();
         update();
     });
+    // The loop analysis (margins, robust stability) runs on a worker thread in the window and
+    // arrives after changed(): the text follows it too (issue 12 item 4: the robust-margin line
+    // kept the value of an earlier design).
+    connect(m_doc, &DesignDocument::analysisChanged, this, [this] {
+        updateInfo();
+        update();
+    });
     relayout();
     updateInfo();
 }

@@ -7,6 +7,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
 #include <QMenu>
@@ -22,6 +23,8 @@
 
 #include "core/design.h"
 #include "ui/design_document.h"
+#include "ui/edit_result.h"
+#include "ui/number_box.h"
 
 namespace waterbed::ui {
 
@@ -30,11 +33,11 @@ namespace {
 constexpr double kLogOneMinusAlphaHi = -0.5228787452803376;  // log10(0.3)
 constexpr double kLogOneMinusAlphaLo = -4.0;                 // log10(1e-4)
 
-QDoubleSpinBox* spinBox(double lo, double hi, int decimals, double step, const QString& suffix,
-                        const QString& tip) {
-    auto* s = new QDoubleSpinBox();
-    s->setRange(lo, hi);
-    s->setDecimals(decimals);
+/// Item data role of a band / fixed-zero cell holding a refused entry (issue 12 item 6).
+constexpr int kRefusedRole = Qt::UserRole + 1;
+
+NumberBox* spinBox(int digits, double step, const QString& suffix, const QString& tip) {
+    auto* s = new NumberBox(digits);
     s->setSingleStep(step);
     s->setSuffix(suffix);
     s->setToolTip(tip);
@@ -50,7 +53,15 @@ public:
     using QStyledItemDelegate::QStyledItemDelegate;
 
     QString displayText(const QVariant& value, const QLocale& locale) const override {
-        return locale.toString(value.toDouble(), 'g', QLocale::FloatingPointShortest);
+        bool ok = false;
+        const double v = value.toDouble(&ok);
+        if (!ok) {
+            return value.toString();
+        }
+        // People read "17.9997", not "17.999658047061516" (issue 12 item 9); the editor holds
+        // the exact value.
+        Q_UNUSED(locale);
+        return displayNumber(v, 6);
     }
     QWidget* createEditor(QWidget* parent, const QStyleOptionViewItem&,
                           const QModelIndex&) const override {
@@ -59,7 +70,8 @@ public:
         return e;
     }
     void setEditorData(QWidget* editor, const QModelIndex& index) const override {
-        static_cast<QLineEdit*>(editor)->setText(displayText(index.data(Qt::EditRole), QLocale()));
+        static_cast<QLineEdit*>(editor)->setText(QString::number(
+            index.data(Qt::EditRole).toDouble(), 'g', QLocale::FloatingPointShortest));
     }
     void setModelData(QWidget* editor, QAbstractItemModel* model,
                       const QModelIndex& index) const override {
@@ -70,7 +82,8 @@ public:
             v = QLocale::c().toDouble(text, &ok);
         }
         // Unreadable text is dropped (the band keeps its value); range checks are the core's.
-        if (ok && v != index.data(Qt::EditRole).toDouble()) {
+        // A refused entry is set again (its cell shows it and says why).
+        if (ok && (v != index.data(Qt::EditRole).toDouble() || index.data(kRefusedRole).toBool())) {
             model->setData(index, v, Qt::EditRole);
         }
     }
@@ -121,6 +134,16 @@ QSlider* unitSlider(const QString& name, const QString& tip) {
     return s;
 }
 
+QLabel* messageLabel(const QString& name) {
+    auto* l = new QLabel();
+    l->setObjectName(name);
+    l->setWordWrap(true);
+    l->setStyleSheet(QStringLiteral("color: #d62728"));
+    l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    l->hide();
+    return l;
+}
+
 QWidget* row(QWidget* slider, QWidget* box, QWidget* lead = nullptr) {
     auto* w = new QWidget();
     auto* l = new QHBoxLayout(w);
@@ -162,8 +185,12 @@ DesignPanel::DesignPanel(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     layout->addWidget(buildFixedZeros());
     layout->addStretch();
     connectEdits();
-    // Controls always show the document: after a refused edit they snap back.
-    connect(m_doc, &DesignDocument::changed, this, &DesignPanel::sync);
+    // Controls always show the document, except a field holding a refused entry: that keeps what
+    // was typed, marked, until the next edit or change of the document.
+    connect(m_doc, &DesignDocument::changed, this, [this] {
+        clearRefusals();
+        sync();
+    });
     connect(m_doc, &DesignDocument::error, this, &DesignPanel::sync, Qt::QueuedConnection);
     sync();
 }
@@ -191,8 +218,10 @@ QWidget* DesignPanel::buildBands() {
     bandButtons->addWidget(m_addBand);
     bandButtons->addWidget(m_removeBand);
     bandButtons->addStretch();
+    m_bandsMessage = messageLabel(QStringLiteral("bandsMessage"));
     auto* bandsLayout = new QVBoxLayout(bandsBox);
     bandsLayout->addWidget(m_bands);
+    bandsLayout->addWidget(m_bandsMessage);
     bandsLayout->addLayout(bandButtons);
     return bandsBox;
 }
@@ -212,17 +241,16 @@ void DesignPanel::createQControls() {
     m_alphaSlider->setObjectName(QStringLiteral("alphaSlider"));
     m_alphaSlider->setRange(0, kAlphaSteps);
     m_alphaSlider->setToolTip(tr("Pole radius alpha of A_alpha: closer to 1 is a narrower notch."));
-    m_alpha = spinBox(0.000001, 0.999999, 6, 0.001, QString(),
-                      tr("Pole radius alpha of A_alpha, in (0, 1)."));
+    m_alpha = spinBox(10, 0.001, QString(), tr("Pole radius alpha of A_alpha, in (0, 1)."));
     m_alpha->setObjectName(QStringLiteral("alpha"));
-    m_width = spinBox(0.0001, 1e5, 3, 0.5, tr(" Hz"),
+    m_width = spinBox(6, 0.5, tr(" Hz"),
                       tr("Equivalent -3 dB notch width at the first band; typing it sets alpha."));
     m_width->setObjectName(QStringLiteral("notchWidth"));
-    m_beta = spinBox(0.0, 1.0, 6, 0.0005, QString(),
+    m_beta = spinBox(10, 0.0005, QString(),
                      tr("Zero radius beta of A_beta, in (alpha, 1]; below 1 the notch is "
                         "shallower."));
     m_beta->setObjectName(QStringLiteral("beta"));
-    m_gain = spinBox(0.0, 1.0, 4, 0.01, QString(),
+    m_gain = spinBox(6, 0.01, QString(),
                      tr("Detuning g in (0, 1]: Q~ = g Q (Y Prop. 5) trades depth for robustness."));
     m_gain->setObjectName(QStringLiteral("gain"));
 
@@ -235,14 +263,13 @@ void DesignPanel::createQControls() {
     m_betaSlider = unitSlider(QStringLiteral("betaSlider"),
                               tr("Beta from 1 (left) down to just above alpha (right)."));
     m_gainSlider = unitSlider(QStringLiteral("gainSlider"), m_gain->toolTip());
-    m_k0 = spinBox(0.0001, 1.0, 4, 0.01, QString(),
-                   tr("K = k of the m = 0 design (Y eq. 11), in (0, 1]."));
+    m_k0 = spinBox(6, 0.01, QString(), tr("K = k of the m = 0 design (Y eq. 11), in (0, 1]."));
     m_k0->setObjectName(QStringLiteral("k0"));
     m_k0Slider = unitSlider(QStringLiteral("k0Slider"), m_k0->toolTip());
     m_etaOn = new QCheckBox();
     m_etaOn->setObjectName(QStringLiteral("etaOn"));
     m_etaOn->setToolTip(tr("Cascaded IIR enhancement B = 1 - eta A_1/A_alpha (Y eq. 17)."));
-    m_eta = spinBox(0.0001, 1.0, 4, 0.01, QString(),
+    m_eta = spinBox(6, 0.01, QString(),
                     tr("Cascaded IIR enhancement eta in (0, 1] (Y eq. 17): a deeper, wider "
                        "stop band at the price of more amplification elsewhere."));
     m_eta->setObjectName(QStringLiteral("eta"));
@@ -263,6 +290,8 @@ QWidget* DesignPanel::buildQFilter() {
     m_k0Row = row(m_k0Slider, m_k0);
     form->addRow(tr("k (m = 0)"), m_k0Row);
     form->addRow(tr("Eta (IIR)"), row(m_etaSlider, m_eta, m_etaOn));
+    m_qMessage = messageLabel(QStringLiteral("qFilterMessage"));
+    form->addRow(m_qMessage);
     return qBox;
 }
 
@@ -298,8 +327,10 @@ QWidget* DesignPanel::buildFixedZeros() {
     zeroButtons->addWidget(m_addZero);
     zeroButtons->addWidget(m_removeZero);
     zeroButtons->addStretch();
+    m_zerosMessage = messageLabel(QStringLiteral("fixedZeroMessage"));
     auto* zerosLayout = new QVBoxLayout(zerosBox);
     zerosLayout->addWidget(m_zeros);
+    zerosLayout->addWidget(m_zerosMessage);
     zerosLayout->addLayout(zeroButtons);
     return zerosBox;
 }
@@ -312,11 +343,13 @@ void DesignPanel::connectEdits() {
     connectSlider(m_gainSlider, [this](int v) { m_doc->setGain(sliderToUnit(v)); });
     connectSlider(m_k0Slider, [this](int v) { m_doc->setK0(sliderToUnit(v)); });
     connectSlider(m_etaSlider, [this](int v) { m_doc->setEta(sliderToUnit(v)); });
-    connect(m_k0, &QDoubleSpinBox::valueChanged, this, [this](double k) { m_doc->setK0(k); });
-    connect(m_eta, &QDoubleSpinBox::valueChanged, this, [this](double e) { m_doc->setEta(e); });
+    connect(m_k0, &QDoubleSpinBox::valueChanged, this,
+            [this](double k) { showResult(m_k0, m_doc->setK0(k)); });
+    connect(m_eta, &QDoubleSpinBox::valueChanged, this,
+            [this](double e) { showResult(m_eta, m_doc->setEta(e)); });
     connect(m_etaOn, &QCheckBox::toggled, this, [this](bool on) {
         // The first time on: a middle value, not the spin box's minimum (no visible effect).
-        if (on && m_eta->value() <= m_eta->minimum()) {
+        if (on && m_eta->value() <= 0) {
             const QSignalBlocker b(m_eta);
             m_eta->setValue(0.5);
         }
@@ -334,11 +367,44 @@ void DesignPanel::connectEdits() {
     });
     connect(m_delay, &QSpinBox::valueChanged, this, [this](int m) { m_doc->setDelay(m); });
     connectSlider(m_alphaSlider, [this](int v) { m_doc->setAlpha(sliderToAlpha(v)); });
-    connect(m_alpha, &QDoubleSpinBox::valueChanged, this, [this](double a) { m_doc->setAlpha(a); });
+    connect(m_alpha, &QDoubleSpinBox::valueChanged, this,
+            [this](double a) { showResult(m_alpha, m_doc->setAlpha(a)); });
     connect(m_width, &QDoubleSpinBox::valueChanged, this,
-            [this](double w) { m_doc->setNotchWidthHz(w); });
-    connect(m_beta, &QDoubleSpinBox::valueChanged, this, [this](double b) { m_doc->setBeta(b); });
-    connect(m_gain, &QDoubleSpinBox::valueChanged, this, [this](double g) { m_doc->setGain(g); });
+            [this](double w) { showResult(m_width, m_doc->setNotchWidthHz(w)); });
+    connect(m_beta, &QDoubleSpinBox::valueChanged, this,
+            [this](double b) { showResult(m_beta, m_doc->setBeta(b)); });
+    connect(m_gain, &QDoubleSpinBox::valueChanged, this,
+            [this](double g) { showResult(m_gain, m_doc->setGain(g)); });
+}
+
+void DesignPanel::showResult(NumberBox* field, const EditResult& result) {
+    if (result.accepted()) {
+        if (field->refused()) {
+            field->setRefusal(QString());
+            // The document may not have changed (the entry was its value): show it again.
+            field->showValue(field->value());
+        }
+        bool any = false;
+        for (NumberBox* b : {m_alpha, m_width, m_beta, m_gain, m_k0, m_eta}) {
+            any = any || b->refused();
+        }
+        if (!any) {
+            m_qMessage->hide();
+        }
+        return;
+    }
+    field->setRefusal(result.refusal());
+    m_qMessage->setText(result.refusal());
+    m_qMessage->show();
+}
+
+void DesignPanel::clearRefusals() {
+    for (NumberBox* b : {m_alpha, m_width, m_beta, m_gain, m_k0, m_eta}) {
+        b->setRefusal(QString());
+    }
+    m_qMessage->hide();
+    m_bandsMessage->hide();
+    m_zerosMessage->hide();
 }
 
 void DesignPanel::sync() {
@@ -357,25 +423,14 @@ void DesignPanel::sync() {
         const QSignalBlocker b(m_alphaSlider);
         m_alphaSlider->setValue(alphaToSlider(d.alpha));
     }
+    m_alpha->showValue(d.alpha);
     {
-        const QSignalBlocker b(m_alpha);
-        m_alpha->setValue(d.alpha);
-    }
-    {
-        const QSignalBlocker b(m_width);
         const std::optional<double> w = m_doc->notchWidthHz();
         m_width->setEnabled(w.has_value());
-        m_width->setMaximum(d.fs / 2);
-        m_width->setValue(w.value_or(0.0));
+        m_width->showValue(w.value_or(0.0));
     }
-    {
-        const QSignalBlocker b(m_beta);
-        m_beta->setValue(d.beta);
-    }
-    {
-        const QSignalBlocker b(m_gain);
-        m_gain->setValue(d.g);
-    }
+    m_beta->showValue(d.beta);
+    m_gain->showValue(d.g);
     const auto syncSlider = [](QSlider* s, int v) {
         if (!s->isSliderDown()) {
             const QSignalBlocker b(s);
@@ -386,16 +441,13 @@ void DesignPanel::sync() {
     syncSlider(m_betaSlider, betaToSlider(d.beta, d.alpha));
     syncSlider(m_gainSlider, unitToSlider(d.g));
     syncSlider(m_k0Slider, unitToSlider(d.k0));
-    {
-        const QSignalBlocker b(m_k0);
-        m_k0->setValue(d.k0);
-    }
+    m_k0->showValue(d.k0);
     m_k0Row->setEnabled(d.m == 0);
     {
         const QSignalBlocker b1(m_etaOn);
         const QSignalBlocker b2(m_eta);
         m_etaOn->setChecked(d.eta.has_value());
-        if (d.eta) {
+        if (d.eta && !m_eta->refused()) {
             m_eta->setValue(*d.eta);
         }
     }
@@ -414,6 +466,13 @@ void DesignPanel::sync() {
 void DesignPanel::syncBands() {
     const DesignSpec& d = m_doc->project().design;
     const QSignalBlocker b(m_bands);
+    if (m_bandsMessage->isHidden()) {
+        for (int i = 0; i < m_bands->rowCount(); ++i) {
+            if (QTableWidgetItem* item = m_bands->item(i, 0)) {
+                item->setData(kRefusedRole, false);
+            }
+        }
+    }
     const int n = static_cast<int>(d.bandsHz.size());
     m_bands->setRowCount(n);
     for (int i = 0; i < n; ++i) {
@@ -422,7 +481,14 @@ void DesignPanel::syncBands() {
             item = new QTableWidgetItem();
             m_bands->setItem(i, 0, item);
         }
-        item->setData(Qt::EditRole, d.bandsHz[static_cast<std::size_t>(i)]);
+        if (item->data(kRefusedRole).toBool()) {
+            continue;  // keeps the refused entry until the document changes
+        }
+        const double hz = d.bandsHz[static_cast<std::size_t>(i)];
+        item->setData(Qt::EditRole, hz);
+        // The cell shows 6 significant digits; the exact value is one hover away.
+        item->setToolTip(tr("%1 Hz").arg(QString::number(hz, 'g', QLocale::FloatingPointShortest)));
+        item->setBackground(QBrush());
     }
 }
 
@@ -468,8 +534,19 @@ void DesignPanel::onFixedZeroEdited(int row, int column) {
         return;
     }
     (column == 1 ? z.value : z.hz) = v;
-    if (!m_doc->setFixedZero(row, z)) {
-        sync();
+    const EditResult r = m_doc->setFixedZero(row, z);
+    if (r) {
+        m_zerosMessage->hide();
+        syncFixedZeros();
+    } else {
+        // Keeps the entry, marked, and says why (issue 12 item 6).
+        const QSignalBlocker b(m_zeros);
+        QTableWidgetItem* item = m_zeros->item(row, column);
+        item->setData(kRefusedRole, true);
+        item->setToolTip(r.refusal());
+        item->setBackground(QColor(255, 214, 214));
+        m_zerosMessage->setText(r.refusal());
+        m_zerosMessage->show();
     }
 }
 
@@ -507,7 +584,22 @@ void DesignPanel::onBandEdited(int row) {
         sync();
         return;
     }
-    m_doc->setBandFrequency(row, hz);
+    const EditResult r = m_doc->setBandFrequency(row, hz);
+    if (r) {
+        m_bandsMessage->hide();
+        syncBands();  // clears the marks (the document may not have signalled yet)
+        return;
+    }
+    {
+        // Keeps the entry, marked, and says why with the allowed range (issue 12 item 6).
+        const QSignalBlocker b(m_bands);
+        QTableWidgetItem* cell = m_bands->item(row, 0);
+        cell->setData(kRefusedRole, true);
+        cell->setToolTip(r.refusal());
+        cell->setBackground(QColor(255, 214, 214));
+        m_bandsMessage->setText(r.refusal());
+        m_bandsMessage->show();
+    }
 }
 
 void DesignPanel::addBand() {

@@ -10,7 +10,7 @@
 
 class QCheckBox;
 class QComboBox;
-class QDoubleSpinBox;
+class QLabel;
 class QPushButton;
 class QSlider;
 class QSpinBox;
@@ -19,6 +19,8 @@ class QTableWidget;
 namespace waterbed::ui {
 
 class DesignDocument;
+class EditResult;
+class NumberBox;
 
 class DesignPanel : public QWidget {
     Q_OBJECT
@@ -54,6 +56,11 @@ private:
     QWidget* buildQFilter();
     QWidget* buildFixedZeros();
     void connectEdits();
+    /// Shows an edit's refusal where it was typed (issue 12 item 6): `field` marked, `label`
+    /// (below the group) says why with the allowed range; an accepted edit clears both.
+    void showResult(NumberBox* field, const EditResult& result);
+    /// Clears every refusal mark (the document changed: the fields show it again).
+    void clearRefusals();
     void syncBands();
     void syncFixedZeros();
 
@@ -64,19 +71,22 @@ private:
     QComboBox* m_method;
     QSpinBox* m_delay;
     QSlider* m_alphaSlider;
-    QDoubleSpinBox* m_alpha;
-    QDoubleSpinBox* m_width;
+    NumberBox* m_alpha;
+    NumberBox* m_width;
     QSlider* m_delaySlider;
-    QDoubleSpinBox* m_beta;
+    NumberBox* m_beta;
     QSlider* m_betaSlider;
-    QDoubleSpinBox* m_gain;
+    NumberBox* m_gain;
     QSlider* m_gainSlider;
-    QDoubleSpinBox* m_k0;
+    NumberBox* m_k0;
     QSlider* m_k0Slider;
     QWidget* m_k0Row;
     QCheckBox* m_etaOn;
-    QDoubleSpinBox* m_eta;
+    NumberBox* m_eta;
     QSlider* m_etaSlider;
+    QLabel* m_bandsMessage;
+    QLabel* m_qMessage;
+    QLabel* m_zerosMessage;
     QTableWidget* m_zeros;
     QPushButton* m_addZero;
     QPushButton* m_removeZero;

@@ -25,6 +25,27 @@
 
 namespace waterbed::ui {
 
+QFont monospaceFont() {
+    // QFontDatabase::systemFont(FixedFont) is not fixed-pitch under the offscreen platform on a
+    // machine with other fonts installed (issue 12 item 11): ask for a fixed-pitch font by style
+    // hint and by the usual monospace families, then the system's fixed font as the fallback.
+    QFont f = QFontDatabase::systemFont(QFontDatabase::FixedFont);
+    QStringList families = {QStringLiteral("DejaVu Sans Mono"), QStringLiteral("Liberation Mono"),
+                            QStringLiteral("Noto Mono"),        QStringLiteral("Noto Sans Mono"),
+                            QStringLiteral("FreeMono"),         QStringLiteral("Nimbus Mono PS"),
+                            QStringLiteral("Courier New"),      QStringLiteral("monospace")};
+    for (const QString& family : QFontDatabase::families()) {
+        if (QFontDatabase::isFixedPitch(family) && !families.contains(family)) {
+            families << family;  // whatever this machine has
+        }
+    }
+    families << f.family();
+    f.setFamilies(families);
+    f.setStyleHint(QFont::Monospace, QFont::PreferMatch);
+    f.setFixedPitch(true);
+    return f;
+}
+
 using io::ExportFormat;
 
 namespace {
@@ -111,7 +132,7 @@ ExportDialog::ExportDialog(DesignDocument* doc, QWidget* parent) : QDialog(paren
     m_preview->setObjectName(QStringLiteral("exportPreview"));
     m_preview->setReadOnly(true);
     m_preview->setLineWrapMode(QPlainTextEdit::NoWrap);
-    m_preview->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+    m_preview->setFont(monospaceFont());
     m_preview->setMinimumSize(640, 360);
 
     m_status = new QLabel();

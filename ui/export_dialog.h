@@ -6,6 +6,7 @@
 /// is open. Errors (non-finite coefficients, write failures) are shown in the dialog.
 
 #include <QDialog>
+#include <QFont>
 #include <QPointer>
 #include <QString>
 #include <functional>
@@ -21,6 +22,9 @@ class QPushButton;
 namespace waterbed::ui {
 
 class DesignDocument;
+
+/// A fixed-pitch font wherever the program runs (the export preview, code-like text).
+QFont monospaceFont();
 
 class ExportDialog : public QDialog {
     Q_OBJECT

@@ -97,6 +97,12 @@ FileController::FileController(DesignDocument* doc, QWidget* dialogParent, QObje
     m_autosaveTimer->setInterval(kDefaultAutosaveSeconds * 1000);
     connect(m_autosaveTimer, &QTimer::timeout, this, &FileController::autosaveNow);
     m_autosaveTimer->start();
+    // And a few seconds after the last edit (issue 11 item 9): a crash then loses seconds of
+    // work, not up to a whole period. Every edit restarts it, so a drag writes once at its end.
+    m_soonTimer = new QTimer(this);
+    m_soonTimer->setSingleShot(true);
+    m_soonTimer->setInterval(kAutosaveAfterEditMs);
+    connect(m_soonTimer, &QTimer::timeout, this, &FileController::autosaveNow);
 
     if (doc) {
         QUndoStack* undo = doc->undoStack();
@@ -119,6 +125,7 @@ FileController::FileController(DesignDocument* doc, QWidget* dialogParent, QObje
 
 FileController::~FileController() {
     m_autosaveTimer->stop();
+    m_soonTimer->stop();
     if (m_crashed) {
         return;
     }
@@ -227,6 +234,14 @@ bool FileController::openFile(const QString& path) {
         return false;
     }
     addRecentFile(abs);
+    // A newer autosaved copy of this file from a session that crashed (issue 11 item 9).
+    QList<RecoveryFile> mine;
+    for (const RecoveryFile& f : recoverableFiles()) {
+        if (!f.originalPath.isEmpty() && normalizedPath(f.originalPath) == abs) {
+            mine << f;
+        }
+    }
+    offerRecoveryAmong(mine);
     return true;
 }
 
@@ -298,6 +313,13 @@ void FileController::newDocument() {
         return;
     }
     replaceDocument(io::ProjectDocument{preset("wafer-stage"), std::nullopt}, QString());
+}
+
+bool FileController::newFromProject(const Project& project) {
+    if (!m_doc || !maybeSave()) {
+        return false;
+    }
+    return replaceDocument(io::ProjectDocument{project, std::nullopt}, QString());
 }
 
 void FileController::open() {
@@ -434,11 +456,15 @@ void FileController::rebuildRecentMenu() {
 void FileController::onDocumentEdited() {
     ++m_generation;
     emitTitle();
+    if (m_autosaveTimer->isActive() && !m_crashed) {
+        m_soonTimer->start();
+    }
 }
 
 void FileController::setAutosaveInterval(int milliseconds) {
     if (milliseconds <= 0) {
         m_autosaveTimer->stop();
+        m_soonTimer->stop();
         return;
     }
     m_autosaveTimer->start(milliseconds);
@@ -507,6 +533,7 @@ void FileController::autosaveNow() {
             QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
         meta[QStringLiteral("pid")] = QCoreApplication::applicationPid();
         io::writeFileAtomically(metaPathOf(path), QJsonDocument(meta).toJson());
+        emit autosaved(path);
     } catch (const std::exception& e) {
         emit message(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())));
     }
@@ -553,7 +580,27 @@ QList<RecoveryFile> FileController::recoverableFiles() const {
 }
 
 bool FileController::offerRecovery() {
+    return offerRecoveryAmong(recoverableFiles());
+}
+
+bool FileController::hasUntitledRecovery() const {
+    const QList<RecoveryFile> all = recoverableFiles();
+    return std::any_of(all.begin(), all.end(),
+                       [](const RecoveryFile& f) { return f.originalPath.isEmpty(); });
+}
+
+bool FileController::offerUntitledRecovery() {
+    QList<RecoveryFile> untitled;
     for (const RecoveryFile& f : recoverableFiles()) {
+        if (f.originalPath.isEmpty()) {
+            untitled << f;
+        }
+    }
+    return offerRecoveryAmong(untitled);
+}
+
+bool FileController::offerRecoveryAmong(const QList<RecoveryFile>& files) {
+    for (const RecoveryFile& f : files) {
         RecoveryAnswer answer = RecoveryAnswer::Later;
         if (m_recoveryHandler) {
             answer = m_recoveryHandler(f);
@@ -629,6 +676,7 @@ void FileController::discardRecovery(const RecoveryFile& file) {
 
 void FileController::simulateCrash() {
     m_autosaveTimer->stop();
+    m_soonTimer->stop();
     m_crashed = true;
     if (m_lock) {
         // A crashed process leaves its lock file behind; only its pid dies. Here the process

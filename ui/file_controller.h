@@ -51,6 +51,8 @@ public:
 
     static constexpr int kMaxRecentFiles = 8;
     static constexpr int kDefaultAutosaveSeconds = 30;
+    /// The autosave also runs this long after the last edit (while autosave is on).
+    static constexpr int kAutosaveAfterEditMs = 3000;
 
     /// `doc` must outlive the controller; `dialogParent` (may be null) parents the dialogs.
     FileController(DesignDocument* doc, QWidget* dialogParent, QObject* parent = nullptr);
@@ -83,9 +85,10 @@ public:
         m_recoveryHandler = std::move(handler);
     }
 
-    /// Opens `path` without asking anything. On any error (missing file, JSON syntax, invalid
-    /// field) shows the core's message and leaves the document, its undo stack, currentPath()
-    /// and the modified flag exactly as they were.
+    /// Opens `path` without asking anything, except: if a crashed session left a recovery of
+    /// this very file, it is offered (Restore / Discard / Later; issue 11 item 9). On any error
+    /// (missing file, JSON syntax, invalid field) shows the core's message and leaves the document,
+    /// its undo stack, currentPath() and the modified flag exactly as they were.
     bool openFile(const QString& path);
     /// Saves atomically to `path`; on success it becomes currentPath() and the document clean.
     bool saveTo(const QString& path);
@@ -121,6 +124,10 @@ public:
     /// Asks about each recoverable file (newest first) until one is restored. Returns true if
     /// a document was restored.
     bool offerRecovery();
+    /// Whether a crashed session left untitled work (no original file) to recover.
+    bool hasUntitledRecovery() const;
+    /// offerRecovery() for the untitled work only (a start with files: issue 11 item 9).
+    bool offerUntitledRecovery();
     /// Replaces the document with the recovered state (without asking about unsaved changes):
     /// modified, currentPath() = the original path, so Save writes there. The recovery file
     /// becomes this session's. On error the document is unchanged and false is returned.
@@ -133,8 +140,11 @@ public:
 
 public slots:
     void newDocument();  ///< maybeSave(), then the wafer-stage preset
-    void open();         ///< maybeSave(), then a file dialog
-    bool save();         ///< to currentPath(), else saveAs()
+    /// maybeSave(), then `project` as a new untitled document (Presets menu): no file path,
+    /// so Save asks where. Returns false if the user cancelled or the project is invalid.
+    bool newFromProject(const Project& project);
+    void open();  ///< maybeSave(), then a file dialog
+    bool save();  ///< to currentPath(), else saveAs()
     bool saveAs();
     /// Writes the recovery file now if the document has changed since the last autosave and is
     /// modified; removes it if the document is clean. Called by the autosave timer.
@@ -147,9 +157,13 @@ signals:
     void modifiedChanged(bool modified);
     void currentPathChanged(const QString& path);
     void recentFilesChanged();
+    /// The recovery file `path` was written.
+    void autosaved(const QString& path);
 
 private:
     void showMessage(const QString& title, const QString& text, bool modal);
+    /// Asks about each of `files` (newest first) until one is restored.
+    bool offerRecoveryAmong(const QList<RecoveryFile>& files);
     QString askPath(PathPurpose purpose, const QString& suggestion);
     bool replaceDocument(io::ProjectDocument state, const QString& path,
                          std::optional<BuiltProject> built = std::nullopt);
@@ -169,6 +183,7 @@ private:
     QAction* m_saveAs;
     std::unique_ptr<QMenu> m_recentMenu;
     QTimer* m_autosaveTimer;
+    QTimer* m_soonTimer;
 
     QString m_path;
     QString m_lastTitle;

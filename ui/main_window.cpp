@@ -1,15 +1,20 @@
 #include "ui/main_window.h"
 
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QKeyEvent>
 #include <QKeySequence>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QScrollArea>
+#include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -50,6 +55,7 @@ MainWindow::MainWindow(DesignDocument* doc, QWidget* parent) : QMainWindow(paren
     left->setStretchFactor(0, 3);
     left->setStretchFactor(1, 2);
     left->setChildrenCollapsible(false);
+    left->setObjectName(QStringLiteral("panelSplitter"));
     m_plots = new PlotsWidget(doc);
     m_plots->setObjectName(QStringLiteral("plots"));
     auto* design = new QSplitter(Qt::Horizontal);
@@ -82,6 +88,10 @@ MainWindow::MainWindow(DesignDocument* doc, QWidget* parent) : QMainWindow(paren
     connect(m_diagram, &BlockDiagram::blockActivated, m_plots, &PlotsWidget::highlight);
 
     buildMenus();
+    // Menu shortcuts work from every widget of the window (issue 12 item 2): the text fields
+    // claim some of them (Ctrl+E is "end of line", Ctrl+Z the field's own undo) through
+    // ShortcutOverride; eventFilter() gives them to the window's actions instead.
+    qApp->installEventFilter(this);
 
     m_stability = new QLabel();
     m_stability->setObjectName(QStringLiteral("stabilityStatus"));
@@ -101,6 +111,46 @@ MainWindow::MainWindow(DesignDocument* doc, QWidget* parent) : QMainWindow(paren
     setWindowTitle(m_files->windowTitle());
     setWindowModified(m_files->isModified());
     updateStatus();
+    restoreLayout();
+}
+
+MainWindow::~MainWindow() {
+    saveLayout();
+}
+
+void MainWindow::restoreLayout() {
+    // Window geometry and splitter positions are remembered (issue 12 item 10); the first
+    // window takes 80 % of the screen's available area (issue 12 item 5), never more than it.
+    const QSettings settings;
+    const QByteArray geometry = settings.value(QStringLiteral("window/geometry")).toByteArray();
+    if (geometry.isEmpty() || !restoreGeometry(geometry)) {
+        if (const QScreen* s = screen()) {
+            const QRect avail = s->availableGeometry();
+            resize(std::max(640, avail.width() * 4 / 5), std::max(480, avail.height() * 4 / 5));
+            move(avail.center() - rect().center());
+        }
+    }
+    for (QSplitter* splitter : findChildren<QSplitter*>()) {
+        if (splitter->objectName().isEmpty()) {
+            continue;
+        }
+        const QByteArray state =
+            settings.value(QStringLiteral("window/") + splitter->objectName()).toByteArray();
+        if (!state.isEmpty()) {
+            splitter->restoreState(state);
+        }
+    }
+}
+
+void MainWindow::saveLayout() const {
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    for (const QSplitter* splitter : findChildren<QSplitter*>()) {
+        if (!splitter->objectName().isEmpty()) {
+            settings.setValue(QStringLiteral("window/") + splitter->objectName(),
+                              splitter->saveState());
+        }
+    }
 }
 
 void MainWindow::buildMenus() {
@@ -124,7 +174,16 @@ void MainWindow::buildMenus() {
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = m_doc->undoStack()->createRedoAction(this, tr("&Redo"));
     redo->setObjectName(QStringLiteral("redo"));
-    redo->setShortcut(QKeySequence::Redo);
+    // The platform's Redo keys and Ctrl+Y, as KDE and LibreOffice bind it on Linux (issue 12
+    // item 2); the README's keyboard table promises both.
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    for (const QKeySequence& k :
+         {QKeySequence(Qt::CTRL | Qt::Key_Y), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)}) {
+        if (!redoKeys.contains(k)) {
+            redoKeys << k;
+        }
+    }
+    redo->setShortcuts(redoKeys);
     edit->addAction(undo);
     edit->addAction(redo);
 
@@ -164,10 +223,11 @@ void MainWindow::buildMenus() {
         QAction* a = presets->addAction(name);
         a->setToolTip(QString::fromStdString(info.summary));
         a->setStatusTip(QString::fromStdString(info.summary));
-        connect(a, &QAction::triggered, this, [this, info] {
-            m_doc->loadProject(preset(info.name),
-                               tr("Load preset %1").arg(QString::fromStdString(info.name)));
-        });
+        // A preset is a new untitled document (issue 12 item 1): after the unsaved-changes
+        // question like New / Open, and never with the open file's path, so Save cannot write
+        // the preset over the user's project.
+        connect(a, &QAction::triggered, this,
+                [this, info] { m_files->newFromProject(preset(info.name)); });
     }
     presets->setToolTipsVisible(true);
 
@@ -204,11 +264,53 @@ void MainWindow::setPresentation(bool on) {
 
 void MainWindow::showExportDialog() {
     ExportDialog dialog(m_doc, this);
+    // Save… starts in the project's folder, with its name (issue 12 item 10).
+    dialog.setProjectPath(m_files->currentPath());
     dialog.exec();
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() != QEvent::ShortcutOverride || !watched->isWidgetType()) {
+        return QMainWindow::eventFilter(watched, event);
+    }
+    auto* widget = static_cast<QWidget*>(watched);
+    if (widget->window() != this) {
+        return false;
+    }
+    const auto* key = static_cast<QKeyEvent*>(event);
+    // Only the keys a text field has no business with unless it says so: Ctrl/Alt chords and
+    // function keys (Delete, arrows and plain letters stay the field's).
+    const bool chord = (key->modifiers() & (Qt::ControlModifier | Qt::AltModifier)) != 0 ||
+                       (key->key() >= Qt::Key_F1 && key->key() <= Qt::Key_F35);
+    if (!chord) {
+        return false;
+    }
+    const QKeySequence pressed(key->keyCombination());
+    for (QAction* action : findChildren<QAction*>()) {
+        if (!action->isEnabled() || !action->shortcuts().contains(pressed)) {
+            continue;
+        }
+        // A field with its own typing to undo keeps Ctrl+Z / redo for that; otherwise the
+        // document's undo.
+        auto* line = qobject_cast<QLineEdit*>(widget);
+        if (!line) {
+            if (auto* box = qobject_cast<QAbstractSpinBox*>(widget)) {
+                line = box->findChild<QLineEdit*>();
+            }
+        }
+        if (line && ((action->objectName() == QLatin1String("undo") && line->isUndoAvailable()) ||
+                     (action->objectName() == QLatin1String("redo") && line->isRedoAvailable()))) {
+            return false;
+        }
+        event->ignore();  // not the widget's: the shortcut map triggers the action
+        return true;
+    }
+    return false;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
     if (m_files->maybeSave()) {
+        saveLayout();
         event->accept();
     } else {
         event->ignore();

@@ -26,6 +26,8 @@ class MainWindow : public QMainWindow {
 public:
     /// `doc` must outlive the window.
     explicit MainWindow(DesignDocument* doc, QWidget* parent = nullptr);
+    /// Remembers the geometry and the splitter positions (QSettings "window/...").
+    ~MainWindow() override;
 
     QSize sizeHint() const override { return {1400, 900}; }
 
@@ -42,10 +44,13 @@ public:
     void showExportDialog();
 
 protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
     void closeEvent(QCloseEvent* event) override;
 
 private:
     void buildMenus();
+    void restoreLayout();
+    void saveLayout() const;
     void updateStatus();
     void showError(const QString& message);
 

@@ -339,6 +339,20 @@ QWidget* ScenarioEditor::buildAdaptation() {
     m_order->setToolTip(tr("Number of frequencies the adaptation identifies (O eq. 37)"));
     connect(m_order, &QSpinBox::valueChanged, this, &ScenarioEditor::onOrderChanged);
     pf->addRow(tr("Order n"), m_order);
+    // More tones than frequencies identified (issue 12 item 8): the PAA converges between them
+    // (two tones at 18 and 23.4 Hz, n = 1: 20.39 Hz). Say so and offer n = the number of tones.
+    m_orderHint = new QLabel();
+    m_orderHint->setObjectName(QStringLiteral("orderHint"));
+    m_orderHint->setWordWrap(true);
+    m_orderHint->setStyleSheet(QStringLiteral("color: #b35900"));
+    m_setOrder = new QPushButton();
+    m_setOrder->setObjectName(QStringLiteral("setOrderToTones"));
+    connect(m_setOrder, &QPushButton::clicked, this,
+            [this] { onOrderChanged(static_cast<int>(m_doc->simulationScenario().tones.size())); });
+    m_orderHint->hide();
+    m_setOrder->hide();
+    pf->addRow(m_orderHint);
+    pf->addRow(QString(), m_setOrder);
     m_guesses = new QLineEdit();
     m_guesses->setObjectName(QStringLiteral("guesses"));
     m_guesses->setToolTip(
@@ -428,7 +442,19 @@ void ScenarioEditor::refresh() {
     refreshTones(s);
     m_injection->setCurrentIndex(io::indexOf(io::kInjectionNames, s.injection));
     m_algorithm->setCurrentIndex(io::indexOf(io::kPaaAlgorithmNames, s.paa.algorithm));
-    m_order->setValue(std::max(1, effectiveOrder(s, m_doc->project())));
+    const int order = std::max(1, effectiveOrder(s, m_doc->project()));
+    m_order->setValue(order);
+    const int tones = static_cast<int>(s.tones.size());
+    const bool tooFew = tones > order && tones <= sim::kMaxPaaOrder;
+    if (tooFew) {
+        m_orderHint->setText(tr("%1 tones but n = %2: the adaptation identifies %2 frequency(s) "
+                                "and settles between the tones.")
+                                 .arg(tones)
+                                 .arg(order));
+        m_setOrder->setText(tr("Set n = %1").arg(tones));
+    }
+    m_orderHint->setVisible(tooFew);
+    m_setOrder->setVisible(tooFew);
     QStringList guesses;
     for (const double g : s.paa.guessHz) {
         guesses << num(g);

@@ -66,6 +66,8 @@ private:
     QComboBox* m_injection = nullptr;
     QComboBox* m_algorithm = nullptr;
     QSpinBox* m_order = nullptr;
+    QLabel* m_orderHint = nullptr;
+    QPushButton* m_setOrder = nullptr;
     QLineEdit* m_guesses = nullptr;
     QString m_guessesShown;
     QLabel* m_qInfo = nullptr;

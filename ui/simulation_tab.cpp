@@ -127,13 +127,27 @@ QWidget* SimulationTab::buildLeft() {
     return left;
 }
 
+QString SimulationTab::lastHeader(double seconds) {
+    return tr("3σ after,\nlast %1 s (m)").arg(QString::number(seconds, 'g', 3));
+}
+
 QTableWidget* SimulationTab::buildMetricsTable() {
     auto* t = new QTableWidget(1, ColumnCount);
     t->setObjectName(QStringLiteral("metrics"));
     t->setHorizontalHeaderLabels(
         {tr("Disturbance\n(Hz)"), tr("3σ before\n(m)"), tr("3σ after,\noverall (m)"),
          tr("Reduction,\noverall"), tr("3σ after,\nsteady (m)"), tr("Reduction,\nsteady"),
-         tr("Transient\n(s)"), tr("Global atten-\nuation (dB)"), tr("Identified\n(Hz)")});
+         tr("Transient\n(s)"), tr("Global atten-\nuation (dB)"), tr("Identified\n(Hz)"),
+         lastHeader(1.0), tr("Reduction,\nlast"), tr("Max frequency\nerror (Hz)"),
+         tr("Projections\nafter settling"), tr("Covariance\nresets")});
+    t->horizontalHeaderItem(ColAfterLast)
+        ->setToolTip(tr("3 sigma of the error with the DOB over the last window of the run "
+                        "(Scenario lastSeconds): a reduction that holds to the end shows here"));
+    t->horizontalHeaderItem(ColFrequencyError)
+        ->setToolTip(tr("Largest distance between a tone and the nearest identified frequency "
+                        "after the settling time"));
+    t->horizontalHeaderItem(ColGainResets)
+        ->setToolTip(tr("Covariance resets of the adaptation on a detected change"));
     t->horizontalHeaderItem(ColBefore)->setToolTip(
         tr("3 sigma of the baseline error (no DOB) over the whole run (O Tables I, II)"));
     t->horizontalHeaderItem(ColReductionSteady)
@@ -307,6 +321,13 @@ void SimulationTab::fillMetrics() {
         set(ColTransient, QString::number(r.transientSeconds, 'f', 3), r.transientSeconds);
         set(ColAttenuation, QString::number(r.globalAttenuationDb, 'f', 1), r.globalAttenuationDb);
         set(ColIdentified, formatHzList(r.finalEstimatedHz), std::nullopt);
+        m_metrics->horizontalHeaderItem(ColAfterLast)->setText(lastHeader(r.lastSeconds));
+        set(ColAfterLast, formatSigma(r.sigma3AfterLast), r.sigma3AfterLast);
+        set(ColReductionLast, formatPercent(r.reductionLast), r.reductionLast);
+        set(ColFrequencyError, num(r.maxFrequencyErrorAfterSettle), r.maxFrequencyErrorAfterSettle);
+        set(ColProjections, QString::number(r.projectionsAfterSettle),
+            static_cast<double>(r.projectionsAfterSettle));
+        set(ColGainResets, QString::number(r.gainResets), static_cast<double>(r.gainResets));
 
         fillWarnings();
     }

@@ -42,6 +42,12 @@ public:
         ColTransient,
         ColAttenuation,
         ColIdentified,
+        // The engine's streaming metrics (issue 14): they show that a reduction holds to the end.
+        ColAfterLast,
+        ColReductionLast,
+        ColFrequencyError,
+        ColProjections,
+        ColGainResets,
         ColumnCount
     };
     /// Estimated run time below which a change re-runs at once (when auto-run is on).
@@ -70,6 +76,8 @@ public:
     /// Estimated time (s) of a run of the current inputs, from the measured engine speed.
     double estimatedRunSeconds() const;
     QTableWidget* metricsTable() const { return m_metrics; }
+    /// The header of the last-window 3 sigma column for a window of `seconds`.
+    static QString lastHeader(double seconds);
     /// The status line: the last refused edit, run time, or a failure.
     QString statusText() const;
 

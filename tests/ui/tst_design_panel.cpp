@@ -17,7 +17,141 @@ private slots:
     void betaGainDelaySweepsAreOneUndoStepEach();
     void etaOnOffAndSweep();
     void fixedZeroTable();
+    void refusedAlphaSaysWhyAndKeepsTheEntry();
+    void refusedBandSaysWhyAndKeepsTheEntry();
+    void refusedEntriesOfEveryNumericField_data();
+    void refusedEntriesOfEveryNumericField();
 };
+
+namespace {
+
+/// Types `text` into the spin box as a user does: click, select all, type, Enter.
+void typeInto(QAbstractSpinBox* box, const QString& text) {
+    box->setFocus();
+    QTest::mouseClick(box->findChild<QLineEdit*>(), Qt::LeftButton);
+    QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(box, text);
+    QTest::keyClick(box, Qt::Key_Return);
+    QCoreApplication::processEvents();
+}
+
+QLabel* visibleMessage(QWidget* root, const QString& name) {
+    auto* l = root->findChild<QLabel*>(name);
+    return l && l->isVisible() ? l : nullptr;
+}
+
+}  // namespace
+
+// Issue 12 item 6: typing 1.5 into Alpha silently became 0.5 (the spin box dropped the "1"
+// keystroke as above its maximum), notch width 247 Hz. The entry must be refused where it was
+// typed, with the allowed range, and never turned into a different value.
+void TestDesignPanel::refusedAlphaSaysWhyAndKeepsTheEntry() {
+    auto* alpha = m_dut->findChild<QDoubleSpinBox*>(QStringLiteral("alpha"));
+    QVERIFY(alpha);
+    QVERIFY(QTest::qWaitForWindowActive(m_dut.get()));
+    const int steps = m_doc->undoStack()->count();
+    typeInto(alpha, QStringLiteral("1.5"));
+    settle();
+    QCOMPARE(m_doc->project().design.alpha, 0.98);
+    QCOMPARE(m_doc->undoStack()->count(), steps);
+    QCOMPARE(alpha->findChild<QLineEdit*>()->text(), QStringLiteral("1.5"));
+    QVERIFY(alpha->property("refused").toBool());
+    QLabel* message = visibleMessage(m_dut.get(), QStringLiteral("qFilterMessage"));
+    QVERIFY(message);
+    QVERIFY2(message->text().contains(QStringLiteral("design.alpha")) &&
+                 message->text().contains(QStringLiteral("(0, 1)")),
+             qPrintable(message->text()));
+
+    // A valid entry clears the mark and the message.
+    typeInto(alpha, QStringLiteral("0.97"));
+    settle();
+    QCOMPARE(m_doc->project().design.alpha, 0.97);
+    QVERIFY(!alpha->property("refused").toBool());
+    QVERIFY(!visibleMessage(m_dut.get(), QStringLiteral("qFilterMessage")));
+
+    // More digits than the box used to keep are not rounded away either.
+    typeInto(alpha, QStringLiteral("0.9923757984"));
+    settle();
+    QCOMPARE(m_doc->project().design.alpha, 0.9923757984);
+}
+
+// Issue 12 item 6: typing 2000 Hz (above fs/2) into the band table silently reverted to 100.
+void TestDesignPanel::refusedBandSaysWhyAndKeepsTheEntry() {
+    auto* table = m_dut->findChild<QTableWidget*>(QStringLiteral("bandTable"));
+    QVERIFY(table);
+    QVERIFY(QTest::qWaitForWindowActive(m_dut.get()));
+    const int steps = m_doc->undoStack()->count();
+    const QRect cell = table->visualItemRect(table->item(0, 0));
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, cell.center());
+    QTest::mouseDClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, cell.center());
+    QTRY_VERIFY(qobject_cast<QLineEdit*>(QApplication::focusWidget()));
+    QWidget* editor = QApplication::focusWidget();
+    QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(editor, QStringLiteral("2000"));
+    QTest::keyClick(editor, Qt::Key_Return);
+    settle();
+    QCOMPARE(m_doc->project().design.bandsHz, std::vector<double>{100.0});
+    QCOMPARE(m_doc->undoStack()->count(), steps);
+    QCOMPARE(table->item(0, 0)->text(), QStringLiteral("2000"));
+    QVERIFY(table->item(0, 0)->data(Qt::UserRole + 1).toBool());  // marked refused
+    QVERIFY2(table->item(0, 0)->toolTip().contains(QStringLiteral("1250")),
+             qPrintable(table->item(0, 0)->toolTip()));
+    QLabel* message = visibleMessage(m_dut.get(), QStringLiteral("bandsMessage"));
+    QVERIFY(message);
+    QVERIFY2(message->text().contains(QStringLiteral("design.bands[0]")) &&
+                 message->text().contains(QStringLiteral("(0, 1250)")),
+             qPrintable(message->text()));
+
+    // Editing the cell again to a valid value: accepted, mark and message gone.
+    QTest::mouseDClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, cell.center());
+    QTRY_VERIFY(qobject_cast<QLineEdit*>(QApplication::focusWidget()));
+    editor = QApplication::focusWidget();
+    QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(editor, QStringLiteral("120"));
+    QTest::keyClick(editor, Qt::Key_Return);
+    settle();
+    QCOMPARE(m_doc->project().design.bandsHz, std::vector<double>{120.0});
+    QVERIFY(!table->item(0, 0)->data(Qt::UserRole + 1).toBool());
+    QVERIFY(!visibleMessage(m_dut.get(), QStringLiteral("bandsMessage")));
+}
+
+void TestDesignPanel::refusedEntriesOfEveryNumericField_data() {
+    QTest::addColumn<QString>("field");
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<QString>("range");
+    QTest::newRow("alpha 0") << QStringLiteral("alpha") << QStringLiteral("0")
+                             << QStringLiteral("(0, 1)");
+    QTest::newRow("alpha -0.5") << QStringLiteral("alpha") << QStringLiteral("-0.5")
+                                << QStringLiteral("(0, 1)");
+    QTest::newRow("beta 1.2") << QStringLiteral("beta") << QStringLiteral("1.2")
+                              << QStringLiteral("1]");
+    QTest::newRow("beta below alpha")
+        << QStringLiteral("beta") << QStringLiteral("0.5") << QStringLiteral("(alpha, 1]");
+    QTest::newRow("g 1.5") << QStringLiteral("gain") << QStringLiteral("1.5")
+                           << QStringLiteral("(0, 1]");
+    QTest::newRow("g 0") << QStringLiteral("gain") << QStringLiteral("0")
+                         << QStringLiteral("(0, 1]");
+    QTest::newRow("notch width 5000")
+        << QStringLiteral("notchWidth") << QStringLiteral("5000") << QStringLiteral("(0, 1250)");
+}
+
+void TestDesignPanel::refusedEntriesOfEveryNumericField() {
+    QFETCH(QString, field);
+    QFETCH(QString, text);
+    QFETCH(QString, range);
+    auto* box = m_dut->findChild<QDoubleSpinBox*>(field);
+    QVERIFY(box);
+    QVERIFY(QTest::qWaitForWindowActive(m_dut.get()));
+    const waterbed::Project before = m_doc->project();
+    typeInto(box, text);
+    settle();
+    QVERIFY(m_doc->project() == before);
+    QCOMPARE(box->cleanText(), text);  // without the " Hz" suffix
+    QVERIFY(box->property("refused").toBool());
+    QLabel* message = visibleMessage(m_dut.get(), QStringLiteral("qFilterMessage"));
+    QVERIFY(message);
+    QVERIFY2(message->text().contains(range), qPrintable(message->text()));
+}
 
 // Issue 4: "a whole mouse drag or slider sweep is one undo step" for every slider.
 void TestDesignPanel::betaGainDelaySweepsAreOneUndoStepEach() {

@@ -7,6 +7,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QFontDatabase>
 #include <QFontInfo>
 #include <QGuiApplication>
 #include <QLabel>
@@ -131,7 +132,23 @@ void TestExportDialog::previewIsTheExport() {
     QVERIFY(preview);
     QCOMPARE(preview->toPlainText(), expected);
     QVERIFY(preview->isReadOnly());
-    QVERIFY(preview->font().fixedPitch() || QFontInfo(preview->font()).fixedPitch());
+    // Issue 12 item 11: QFontDatabase::systemFont(FixedFont) is not fixed-pitch under the
+    // offscreen platform on a machine with other fonts installed. What the code controls: it asks
+    // for a fixed-pitch monospace font by style hint and by name; the font it gets is
+    // fixed-pitch wherever the machine has one at all.
+    const QFont font = preview->font();
+    QVERIFY(font.fixedPitch());
+    QVERIFY(font.styleHint() == QFont::Monospace || font.styleHint() == QFont::TypeWriter);
+    QVERIFY2(font.families().size() >= 2, qPrintable(font.families().join(',')));
+    bool anyFixed = false;
+    for (const QString& family : QFontDatabase::families()) {
+        anyFixed = anyFixed || QFontDatabase::isFixedPitch(family);
+    }
+    if (anyFixed) {
+        QVERIFY2(QFontInfo(font).fixedPitch(),
+                 qPrintable(QStringLiteral("got %1 for %2")
+                                .arg(QFontInfo(font).family(), font.families().join(','))));
+    }
     QVERIFY(m_dut->errorText().isEmpty());
 
     // And through setFormat().

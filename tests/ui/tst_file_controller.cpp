@@ -5,6 +5,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
@@ -116,6 +117,8 @@ private slots:
     void unconfirmedExitKeepsLatestState();
     void liveSessionsAreNotRecoverable();
     void interactiveDialogs();
+    void openingAFileOffersItsRecovery();
+    void autosaveFollowsTheLastEditWithinSeconds();
 
 private:
     std::unique_ptr<FileController> makeController(DesignDocument* doc) const;
@@ -672,6 +675,59 @@ void TestFileController::interactiveDialogs() {
     QVERIFY(next->offerRecovery());
     QVERIFY(doc.state() == edited);
     QVERIFY(next->isModified());
+}
+
+// Issue 11 item 9: after a crash, `waterbed my.json` (and File > Open of it) opened the file and
+// never offered the newer autosaved copy of it.
+void TestFileController::openingAFileOffersItsRecovery() {
+    const QString original = path(QStringLiteral("design.json"));
+    const QString other = path(QStringLiteral("other.json"));
+    QVERIFY(m_dut->saveTo(other));
+    QVERIFY(m_dut->saveTo(original));
+    makeEdits(*m_doc);
+    m_dut->autosaveNow();
+    const ProjectDocument edited = m_doc->state();
+    m_dut->simulateCrash();
+    m_dut.reset();
+
+    DesignDocument doc(waterbed::preset("wafer-stage"));
+    auto next = makeController(&doc);
+    QStringList askedFor;
+    next->setRecoveryHandler([&](const RecoveryFile& f) {
+        askedFor << f.originalPath;
+        return FileController::RecoveryAnswer::Later;
+    });
+    // Another file: its recovery is not offered.
+    next->setPathHandler([&](FileController::PathPurpose, const QString&) { return other; });
+    next->open();
+    QVERIFY(askedFor.isEmpty());
+    // The file the recovery belongs to: offered (Later: the file opens, the recovery stays).
+    next->setPathHandler([&](FileController::PathPurpose, const QString&) { return original; });
+    next->open();
+    QCOMPARE(askedFor, QStringList{QFileInfo(original).canonicalFilePath()});
+    QVERIFY(doc.project() == waterbed::preset("wafer-stage"));
+    QCOMPARE(next->recoverableFiles().size(), 1);
+    // Restore: the autosaved state, modified, Save writes to the file.
+    next->setRecoveryHandler(
+        [](const RecoveryFile&) { return FileController::RecoveryAnswer::Restore; });
+    next->open();
+    QVERIFY(doc.state() == edited);
+    QVERIFY(next->isModified());
+    QCOMPARE(next->currentPath(), QFileInfo(original).canonicalFilePath());
+    QVERIFY(next->recoverableFiles().isEmpty());
+}
+
+// Issue 11 item 9: the autosave ran every 30 s only; it now also runs a few seconds after the
+// last edit.
+void TestFileController::autosaveFollowsTheLastEditWithinSeconds() {
+    m_dut->setAutosaveInterval(FileController::kDefaultAutosaveSeconds * 1000);
+    QVERIFY(m_doc->setAlpha(0.9));
+    QElapsedTimer t;
+    t.start();
+    QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(m_dut->recoveryPath()), 10000);
+    qInfo("recovery written %lld ms after the edit", static_cast<long long>(t.elapsed()));
+    QVERIFY(t.elapsed() < 10000);
+    QCOMPARE(waterbed::io::loadProjectDocument(m_dut->recoveryPath()).project.design.alpha, 0.9);
 }
 
 QTEST_MAIN(TestFileController)

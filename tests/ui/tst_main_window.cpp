@@ -102,7 +102,8 @@ void TestMainWindow::sliderSweepChangesDesignAndPlots() {
     QCOMPARE(m_doc->undoStack()->count(), 1);
     const auto* alphaBox = m_dut->findChild<QDoubleSpinBox*>(QStringLiteral("alpha"));
     QVERIFY(alphaBox);
-    QCOMPARE(alphaBox->value(), std::round(alpha1 * 1e6) / 1e6);
+    // The field holds the value exactly (issue 12 item 6: it used to round to 6 decimals).
+    QCOMPARE(alphaBox->value(), alpha1);
     QVERIFY(seriesPoints(*m_dut, "sensitivityPlot", QStringLiteral("|1 - z^-m Q|")) != om0);
     QVERIFY(seriesPoints(*m_dut, "waterbedPlot", QStringLiteral("ln |1 - z^-m Q|")) != w0);
 
@@ -146,13 +147,16 @@ void TestMainWindow::refusedEditSnapsBack() {
     beta->setValue(0.5);  // below alpha: refused by the core
     QCOMPARE(errors.count(), 1);
     QVERIFY(m_doc->project() == before);
-    QTRY_COMPARE(beta->value(), before.design.beta);
+    // The field keeps the entry, marked (issue 12 item 6: never turned into another value).
+    QCOMPARE(beta->value(), 0.5);
+    QVERIFY(beta->property("refused").toBool());
     QVERIFY(m_dut->statusBar()->currentMessage().contains(QStringLiteral("design.beta")));
 
     table->item(0, 0)->setData(Qt::EditRole, 2 * before.design.fs);  // above Nyquist
     QCOMPARE(errors.count(), 2);
     QVERIFY(m_doc->project() == before);
-    QTRY_COMPARE(table->item(0, 0)->data(Qt::EditRole).toDouble(), before.design.bandsHz[0]);
+    QCOMPARE(table->item(0, 0)->data(Qt::EditRole).toDouble(), 2 * before.design.fs);
+    QVERIFY(table->item(0, 0)->data(Qt::UserRole + 1).toBool());
     QCOMPARE(m_doc->undoStack()->count(), 0);
 }
 

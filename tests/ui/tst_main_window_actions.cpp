@@ -3,6 +3,12 @@
 
 #include "window_fixture.h"
 
+#include <QDir>
+#include <QMenuBar>
+#include <QSignalSpy>
+#include <QSplitter>
+#include <functional>
+
 using namespace window_test;
 
 class TestMainWindowActions : public QObject, private WindowFixture {
@@ -16,7 +22,227 @@ private slots:
     void presentationMode();
     void filesThroughTheWindow();
     void exportActionOpensDialog();
+    void presetOpensAsNewUntitledDocument();
+    void presetAsksAboutUnsavedChangesAndCancelKeepsTheFile();
+    void redoByCtrlYAndThePlatformRedoKeys();
+    void menuShortcutsWorkFromANumericField();
+    void menuShortcutsWorkFromEveryWidget();
+    void geometryAndSplittersAreRemembered();
+    void exportDialogStartsInTheProjectFolder();
 };
+
+namespace {
+
+QAction* presetAction(MainWindow* w, const QString& name) {
+    for (QAction* menu : w->menuBar()->actions()) {
+        if (!menu->menu() || menu->text().remove(QLatin1Char('&')) != QLatin1String("Presets")) {
+            continue;
+        }
+        for (QAction* a : menu->menu()->actions()) {
+            if (a->text() == name) {
+                return a;
+            }
+        }
+    }
+    return nullptr;
+}
+
+/// Presses `key` at the focus widget of the window (real key events through QTest, so the
+/// shortcut map and the widget's ShortcutOverride decide, as for a user).
+void press(QWidget* focus, int key, Qt::KeyboardModifiers mods) {
+    QTest::keyClick(focus, static_cast<Qt::Key>(key), mods);
+    QCoreApplication::processEvents();
+}
+
+/// Runs `trigger`, closing the modal dialog it opens; returns that dialog's class name (empty if
+/// none appeared within 5 s).
+QString closeModalOpenedBy(const std::function<void()>& trigger) {
+    QString found;
+    int tries = 0;
+    QTimer poll;
+    poll.setInterval(20);
+    QObject::connect(&poll, &QTimer::timeout, [&] {
+        ++tries;
+        if (QWidget* w = QApplication::activeModalWidget()) {
+            found = QString::fromLatin1(w->metaObject()->className());
+            w->close();
+            poll.stop();
+        } else if (tries > 250) {
+            poll.stop();
+        }
+    });
+    poll.start();
+    trigger();
+    // A shortcut opens the dialog from the event loop: give it the time to appear.
+    if (!QTest::qWaitFor([&] { return !found.isEmpty() || tries > 250; }, 6000)) {
+        return {};
+    }
+    poll.stop();
+    return found;
+}
+
+}  // namespace
+
+// Issue 12 item 1: with my.json open, a preset loaded into the same document kept the path, so
+// Ctrl+S wrote the preset over the user's project.
+void TestMainWindowActions::presetOpensAsNewUntitledDocument() {
+    const QString path = m_tmp->filePath(QStringLiteral("my.json"));
+    m_doc->setAlpha(0.97);
+    settle();
+    QVERIFY(m_dut->files()->saveTo(path));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray bytes = f.readAll();
+    f.close();
+    m_doc->setAlpha(0.96);  // unsaved work: the preset must ask first
+    settle();
+    int asked = 0;
+    m_dut->files()->setUnsavedChangesHandler([&] {
+        ++asked;
+        return waterbed::ui::FileController::UnsavedAnswer::Discard;
+    });
+    QStringList saveAsked;
+    m_dut->files()->setPathHandler([&](waterbed::ui::FileController::PathPurpose, const QString&) {
+        saveAsked << QStringLiteral("asked");
+        return QString();  // cancel
+    });
+    QAction* preset = presetAction(m_dut.get(), QStringLiteral("o-fig5-five-band"));
+    QVERIFY(preset);
+    preset->trigger();
+    settle();
+    QCOMPARE(asked, 1);
+    QCOMPARE(m_doc->project().design.bandsHz.size(), std::size_t{5});
+    QVERIFY2(m_dut->files()->currentPath().isEmpty(), qPrintable(m_dut->files()->currentPath()));
+    QVERIFY2(!m_dut->windowTitle().contains(QStringLiteral("my.json")),
+             qPrintable(m_dut->windowTitle()));
+    // Save goes to Save As (a new document has no file), never to my.json.
+    m_dut->findChild<QAction*>(QStringLiteral("fileSave"))->trigger();
+    QCOMPARE(saveAsked.size(), 1);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), bytes);
+}
+
+void TestMainWindowActions::presetAsksAboutUnsavedChangesAndCancelKeepsTheFile() {
+    const QString path = m_tmp->filePath(QStringLiteral("my.json"));
+    QVERIFY(m_dut->files()->saveTo(path));
+    m_doc->setAlpha(0.96);
+    settle();
+    const waterbed::io::ProjectDocument before = m_doc->state();
+    int asked = 0;
+    m_dut->files()->setUnsavedChangesHandler([&] {
+        ++asked;
+        return waterbed::ui::FileController::UnsavedAnswer::Cancel;
+    });
+    QAction* preset = presetAction(m_dut.get(), QStringLiteral("o-fig5-five-band"));
+    QVERIFY(preset);
+    preset->trigger();
+    settle();
+    QCOMPARE(asked, 1);
+    QVERIFY(m_doc->state() == before);
+    QCOMPARE(m_dut->files()->currentPath(), QFileInfo(path).canonicalFilePath());
+    QVERIFY(m_dut->files()->isModified());
+}
+
+// Issue 12 item 2: Ctrl+Y did not redo although the README said so; QKeySequence::Redo's every
+// platform binding redoes as well.
+void TestMainWindowActions::redoByCtrlYAndThePlatformRedoKeys() {
+    QVERIFY(QTest::qWaitForWindowActive(m_dut.get()));
+    QList<QKeySequence> keys = QKeySequence::keyBindings(QKeySequence::Redo);
+    keys << QKeySequence(Qt::CTRL | Qt::Key_Y);
+    for (const QKeySequence& k : keys) {
+        m_doc->setAlpha(m_doc->project().design.alpha - 0.001);
+        settle();
+        const double edited = m_doc->project().design.alpha;
+        press(m_dut->plots(), Qt::Key_Z, Qt::ControlModifier);
+        settle();
+        QVERIFY2(m_doc->project().design.alpha != edited, qPrintable(k.toString()));
+        const QKeyCombination c = k[0];
+        press(m_dut->plots(), c.key(), c.keyboardModifiers());
+        settle();
+        QVERIFY2(m_doc->project().design.alpha == edited, qPrintable(k.toString()));
+    }
+}
+
+// Issue 12 item 2: Ctrl+E did nothing while the cursor was in a numeric field (the field's
+// line edit took it as "end of line").
+void TestMainWindowActions::menuShortcutsWorkFromANumericField() {
+    QVERIFY(QTest::qWaitForWindowActive(m_dut.get()));
+    auto* alpha = m_dut->findChild<QDoubleSpinBox*>(QStringLiteral("alpha"));
+    QVERIFY(alpha);
+    alpha->setFocus();
+    QTRY_VERIFY(alpha->hasFocus());
+    const QString dialog =
+        closeModalOpenedBy([&] { press(alpha, Qt::Key_E, Qt::ControlModifier); });
+    QCOMPARE(dialog, QStringLiteral("waterbed::ui::ExportDialog"));
+
+    m_dut->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(m_dut.get()));
+    alpha->setFocus();
+    QTRY_VERIFY(alpha->hasFocus());
+    QVERIFY(!m_dut->plots()->hasSnapshot());
+    press(alpha, Qt::Key_B, Qt::ControlModifier);
+    QVERIFY(m_dut->plots()->hasSnapshot());
+
+    // Undo from the field (nothing typed in it): the document's undo.
+    m_doc->setAlpha(0.97);
+    settle();
+    alpha->setFocus();
+    QTRY_VERIFY(alpha->hasFocus());
+    press(alpha, Qt::Key_Z, Qt::ControlModifier);
+    settle();
+    QCOMPARE(m_doc->project().design.alpha, 0.98);
+    press(alpha, Qt::Key_Y, Qt::ControlModifier);
+    settle();
+    QCOMPARE(m_doc->project().design.alpha, 0.97);
+}
+
+// Issue 12 item 2: every menu shortcut, pressed with the focus in each kind of widget of the
+// window (spin boxes, line edits, tables, combo boxes, sliders, the plots), reaches its action.
+void TestMainWindowActions::menuShortcutsWorkFromEveryWidget() {
+    QVERIFY(QTest::qWaitForWindowActive(m_dut.get()));
+    // Actions whose effect is cheap to observe and harmless to repeat.
+    const QStringList names = {QStringLiteral("viewSnapshot"), QStringLiteral("viewFit"),
+                               QStringLiteral("viewDiagram"), QStringLiteral("viewPresentation")};
+    QList<QWidget*> targets;
+    const QStringList widgetNames = {QStringLiteral("alpha"),  QStringLiteral("notchWidth"),
+                                     QStringLiteral("delay"),  QStringLiteral("bandTable"),
+                                     QStringLiteral("method"), QStringLiteral("alphaSlider"),
+                                     QStringLiteral("zPlane"), QStringLiteral("qPlot")};
+    for (const QString& n : widgetNames) {
+        auto* w = m_dut->findChild<QWidget*>(n);
+        QVERIFY2(w, qPrintable(n));
+        targets << w;
+    }
+    for (QWidget* target : targets) {
+        for (const QString& name : names) {
+            auto* action = m_dut->findChild<QAction*>(name);
+            QVERIFY2(action, qPrintable(name));
+            const QKeySequence k = action->shortcut();
+            QVERIFY2(!k.isEmpty(), qPrintable(name));
+            target->setFocus();
+            QTRY_VERIFY2(target->hasFocus() || target->isAncestorOf(QApplication::focusWidget()),
+                         qPrintable(target->objectName()));
+            QSignalSpy spy(action, &QAction::triggered);
+            const QKeyCombination c = k[0];
+            press(QApplication::focusWidget(), c.key(), c.keyboardModifiers());
+            QVERIFY2(spy.count() == 1,
+                     qPrintable(target->objectName() + QStringLiteral(": ") + k.toString()));
+            if (action->isCheckable() && action->isChecked()) {
+                action->trigger();  // back off (presentation mode, dock)
+            }
+        }
+    }
+    // While a cell editor of the band table is open.
+    auto* table = m_dut->findChild<QTableWidget*>(QStringLiteral("bandTable"));
+    table->setFocus();
+    table->setCurrentCell(0, 0);
+    table->editItem(table->item(0, 0));
+    QTRY_VERIFY(qobject_cast<QLineEdit*>(QApplication::focusWidget()));
+    auto* snap = m_dut->findChild<QAction*>(QStringLiteral("viewSnapshot"));
+    QSignalSpy spy(snap, &QAction::triggered);
+    press(QApplication::focusWidget(), Qt::Key_B, Qt::ControlModifier);
+    QCOMPARE(spy.count(), 1);
+}
 
 void TestMainWindowActions::presentationMode() {
     auto* action = m_dut->findChild<QAction*>(QStringLiteral("viewPresentation"));
@@ -137,6 +363,62 @@ void TestMainWindowActions::exportActionOpensDialog() {
     QVERIFY(found);
     QVERIFY(!text.isEmpty());
     QVERIFY(!QApplication::activeModalWidget());
+}
+
+// Issue 12 item 10: window geometry and splitter positions are remembered.
+void TestMainWindowActions::geometryAndSplittersAreRemembered() {
+    auto* splitter = m_dut->findChild<QSplitter*>(QStringLiteral("designSplitter"));
+    QVERIFY(splitter);
+    m_dut->resize(1180, 720);
+    QTest::qWait(50);
+    const int total = splitter->sizes().value(0) + splitter->sizes().value(1);
+    splitter->setSizes({total / 2, total - total / 2});
+    QCoreApplication::processEvents();
+    const QList<int> sizes = splitter->sizes();
+    const QSize size = m_dut->size();
+    m_dut->close();
+    m_dut.reset();
+    m_dut = std::make_unique<MainWindow>(m_doc.get());
+    m_dut->files()->setInteractive(false);
+    m_dut->files()->setAutosaveInterval(0);
+    m_dut->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_dut.get()));
+    QTest::qWait(50);
+    QCOMPARE(m_dut->size(), size);
+    splitter = m_dut->findChild<QSplitter*>(QStringLiteral("designSplitter"));
+    QVERIFY(splitter);
+    QVERIFY2(
+        std::abs(splitter->sizes().value(0) - sizes.value(0)) <= 2,
+        qPrintable(QStringLiteral("%1 vs %2").arg(splitter->sizes().value(0)).arg(sizes.value(0))));
+}
+
+// Issue 12 item 10: the export dialog's Save… opened in the home directory.
+void TestMainWindowActions::exportDialogStartsInTheProjectFolder() {
+    QDir(m_tmp->path()).mkpath(QStringLiteral("projects"));
+    const QString path = m_tmp->filePath(QStringLiteral("projects/my.json"));
+    QVERIFY(m_dut->files()->saveTo(path));
+    QString suggestion;
+    QTimer poll;
+    poll.setInterval(20);
+    connect(&poll, &QTimer::timeout, this, [&] {
+        auto* d = qobject_cast<ExportDialog*>(QApplication::activeModalWidget());
+        if (!d) {
+            return;
+        }
+        poll.stop();
+        d->setSavePathHandler([&](const QString& s) {
+            suggestion = s;
+            return QString();
+        });
+        QTest::mouseClick(d->findChild<QPushButton*>(QStringLiteral("exportSave")), Qt::LeftButton);
+        d->reject();
+    });
+    poll.start();
+    m_dut->showExportDialog();
+    QVERIFY(!suggestion.isEmpty());
+    QCOMPARE(QFileInfo(suggestion).absolutePath(), QFileInfo(path).absolutePath());
+    QVERIFY2(QFileInfo(suggestion).fileName().startsWith(QStringLiteral("my")),
+             qPrintable(suggestion));
 }
 
 QTEST_MAIN(TestMainWindowActions)

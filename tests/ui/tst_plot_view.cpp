@@ -17,6 +17,8 @@ private slots:
     void zoomPanFit();
     void hoverReadout();
     void saveImage();
+    void svgLooksLikeThePng_data();
+    void svgLooksLikeThePng();
     void draftDuringAGestureOnly();
     void curvePensAreInLogicalPixels();
 };
@@ -172,6 +174,137 @@ void TestPlotView::saveImage() {
     QVERIFY2(error.contains(QStringLiteral("bmp")) && error.contains(QStringLiteral(".png")),
              qPrintable(error));
     QVERIFY(!QFile::exists(bmp));
+}
+
+namespace {
+
+/// Fraction of pixels whose colours differ by more than `tolerance` in any channel, after both
+/// images are blurred by one pixel (antialiasing and text hinting differ between the raster
+/// engine and the SVG renderer).
+double differingFraction(const QImage& a, const QImage& b, int tolerance) {
+    const auto blur = [](const QImage& img) {
+        const QImage s = img.convertToFormat(QImage::Format_RGB32);
+        QImage out(s.size(), QImage::Format_RGB32);
+        for (int y = 0; y < s.height(); ++y) {
+            for (int x = 0; x < s.width(); ++x) {
+                int r = 0, g = 0, bl = 0, n = 0;
+                for (int dy = -1; dy <= 1; ++dy) {
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int xx = std::clamp(x + dx, 0, s.width() - 1);
+                        const int yy = std::clamp(y + dy, 0, s.height() - 1);
+                        const QRgb p = s.pixel(xx, yy);
+                        r += qRed(p);
+                        g += qGreen(p);
+                        bl += qBlue(p);
+                        ++n;
+                    }
+                }
+                out.setPixel(x, y, qRgb(r / n, g / n, bl / n));
+            }
+        }
+        return out;
+    };
+    const QImage ba = blur(a), bb = blur(b);
+    int diff = 0;
+    for (int y = 0; y < ba.height(); ++y) {
+        for (int x = 0; x < ba.width(); ++x) {
+            const QRgb p = ba.pixel(x, y), q = bb.pixel(x, y);
+            if (std::abs(qRed(p) - qRed(q)) > tolerance ||
+                std::abs(qGreen(p) - qGreen(q)) > tolerance ||
+                std::abs(qBlue(p) - qBlue(q)) > tolerance) {
+                ++diff;
+            }
+        }
+    }
+    return static_cast<double>(diff) / (ba.width() * ba.height());
+}
+
+}  // namespace
+
+void TestPlotView::svgLooksLikeThePng_data() {
+    QTest::addColumn<QString>("plotName");
+    QTest::addColumn<bool>("zoomed");
+    QTest::newRow("sensitivity") << QStringLiteral("sensitivityPlot") << false;
+    QTest::newRow("sensitivity zoomed in") << QStringLiteral("sensitivityPlot") << true;
+    QTest::newRow("q zoomed in") << QStringLiteral("qPlot") << true;
+    QTest::newRow("waterbed zoomed in") << QStringLiteral("waterbedPlot") << true;
+    QTest::newRow("robust zoomed in") << QStringLiteral("robustPlot") << true;
+}
+
+// Issue 12 item 3: the SVG export had no clipping (curves ran to y = 1074 in a 376-px viewBox,
+// through the axis labels and the legend). The SVG, rendered by QSvgRenderer, must look like the
+// PNG export of the same plot.
+void TestPlotView::svgLooksLikeThePng() {
+    QFETCH(QString, plotName);
+    QFETCH(bool, zoomed);
+    PlotView* v = plot(plotName.toLatin1().constData());
+    QVERIFY(v);
+    if (zoomed) {
+        // Zoomed in on the values (and the frequencies): most of every curve is outside.
+        v->zoom(0.25, v->chart()->plotArea().center(), Qt::Horizontal | Qt::Vertical);
+        settle();
+    }
+    const QString png = m_tmp->filePath(QStringLiteral("p.png"));
+    const QString svg = m_tmp->filePath(QStringLiteral("p.svg"));
+    QString error;
+    QVERIFY2(v->saveImage(png, &error), qPrintable(error));
+    QVERIFY2(v->saveImage(svg, &error), qPrintable(error));
+    const QImage pngImage = QImage(png).convertToFormat(QImage::Format_RGB32);
+    QVERIFY(!pngImage.isNull());
+    QSvgRenderer renderer(svg);
+    QVERIFY(renderer.isValid());
+    QImage svgImage(pngImage.size(), QImage::Format_RGB32);
+    svgImage.fill(Qt::white);
+    {
+        QPainter p(&svgImage);
+        renderer.render(&p, QRectF(QPointF(0, 0), QSizeF(pngImage.size())));
+    }
+    // Text is rendered differently by the raster engine and the SVG renderer (measured: about
+    // 1.5 % of the pixels differ after the blur, curves identical), so the images are compared
+    // loosely, and the clipping itself exactly: outside the plot area and the legend, the SVG
+    // has no more pixels of a curve's colour than the PNG (an unclipped curve through the
+    // labels adds them: 25 against 0 in the zoomed Q plot without the clipping).
+    const double differing = differingFraction(pngImage, svgImage, 60);
+    qInfo("%s: %.3f %% of the pixels differ", QTest::currentDataTag(), 100.0 * differing);
+    if (differing > 0.03) {
+        pngImage.save(QStringLiteral("/tmp/wtest_svg_png_%1.png").arg(QTest::currentDataTag()));
+        svgImage.save(QStringLiteral("/tmp/wtest_svg_svg_%1.png").arg(QTest::currentDataTag()));
+    }
+    QVERIFY2(
+        differing <= 0.03,
+        qPrintable(QStringLiteral("%1 % of the pixels differ").arg(100.0 * differing, 0, 'f', 2)));
+    const QRectF inside = v->chart()->plotArea().adjusted(-4, -4, 4, 4);
+    const QRectF legend = v->chart()->legend()->geometry().adjusted(-2, -2, 2, 2);
+    QList<QColor> colours;
+    for (QAbstractSeries* a : v->chart()->series()) {
+        if (auto* line = qobject_cast<QLineSeries*>(a); line && line->isVisible()) {
+            colours << line->pen().color();
+        }
+    }
+    const auto curvePixels = [&](const QImage& img) {
+        int n = 0;
+        for (int y = 0; y < img.height(); ++y) {
+            for (int x = 0; x < img.width(); ++x) {
+                if (inside.contains(x, y) || legend.contains(x, y)) {
+                    continue;
+                }
+                const QColor c = img.pixelColor(x, y);
+                for (const QColor& k : colours) {
+                    if (std::abs(c.red() - k.red()) + std::abs(c.green() - k.green()) +
+                            std::abs(c.blue() - k.blue()) <
+                        30) {
+                        ++n;
+                        break;
+                    }
+                }
+            }
+        }
+        return n;
+    };
+    const int inPng = curvePixels(pngImage);
+    const int inSvg = curvePixels(svgImage);
+    qInfo("curve-coloured pixels outside the plot area: PNG %d, SVG %d", inPng, inSvg);
+    QVERIFY2(inSvg <= inPng + 5, qPrintable(QStringLiteral("%1 vs %2").arg(inSvg).arg(inPng)));
 }
 
 // While a slider is held, every plot drafts (no antialiasing, opaque areas); the frame after

@@ -76,6 +76,8 @@ private slots:
     void plotsExportAsPngAndSvg();
     void millionSamplesPlotDecimated();
     void renderTabSimulationViaExecutable();
+    void moreTonesThanOrderWarnsAndOffersToSetN();
+    void metricsTableShowsTheStreamingMetrics();
 
 private:
     std::unique_ptr<DesignDocument> m_doc;
@@ -446,6 +448,70 @@ void TestSimulationTab::renderTabSimulationViaExecutable() {
     QCOMPARE(
         runWaterbed({"render", "--tab", "nope", "--preset", "wafer-stage", "--out", out}, &err), 2);
     QVERIFY2(err.contains("--tab"), err.constData());
+}
+
+namespace {
+
+/// The column of the metrics table whose header contains `text`, -1 if none.
+int columnWith(QTableWidget* t, const QString& text) {
+    for (int c = 0; c < t->columnCount(); ++c) {
+        if (t->horizontalHeaderItem(c) &&
+            t->horizontalHeaderItem(c)->text().simplified().contains(text)) {
+            return c;
+        }
+    }
+    return -1;
+}
+
+}  // namespace
+
+// Issue 12 item 8: two tones and n = 1 identified 20.39 Hz, between the 18 and 23.4 Hz tones,
+// without a hint. The editor warns and offers to set n.
+void TestSimulationTab::moreTonesThanOrderWarnsAndOffersToSetN() {
+    QTRY_VERIFY_WITH_TIMEOUT(m_dut->shownRun() != nullptr, 30000);
+    auto* hint = m_dut->findChild<QLabel*>(QStringLiteral("orderHint"));
+    auto* fix = m_dut->findChild<QPushButton*>(QStringLiteral("setOrderToTones"));
+    QVERIFY(hint && fix);
+    QVERIFY(!hint->isVisible());
+    QVERIFY(!fix->isVisible());
+    QTest::mouseClick(button(*m_dut, "addTone"), Qt::LeftButton);  // 2 tones, n = 1
+    QCOMPARE(m_doc->scenario()->tones.size(), std::size_t{2});
+    QCOMPARE(m_doc->simulationScenario().paa.guessHz.size(), std::size_t{1});
+    QTRY_VERIFY(hint->isVisible());
+    QVERIFY2(hint->text().contains(QStringLiteral("2 tones")) &&
+                 hint->text().contains(QStringLiteral("n = 1")),
+             qPrintable(hint->text()));
+    QVERIFY(fix->isVisible());
+    QVERIFY2(fix->text().contains(QStringLiteral("2")), qPrintable(fix->text()));
+    const int steps = m_doc->undoStack()->count();
+    QTest::mouseClick(fix, Qt::LeftButton);
+    QCOMPARE(m_doc->scenario()->paa.guessHz.size(), std::size_t{2});
+    QCOMPARE(m_doc->undoStack()->count(), steps + 1);
+    // The guesses start at the tones' frequencies' neighbourhood: distinct and ascending.
+    QVERIFY(m_doc->scenario()->paa.guessHz[0] < m_doc->scenario()->paa.guessHz[1]);
+    QTRY_VERIFY(!hint->isVisible());
+    QVERIFY(!fix->isVisible());
+}
+
+// The engine's streaming metrics (issue 14): the last window's 3 sigma and reduction, the largest
+// frequency error and the projections after settling are in the table, with exact values.
+void TestSimulationTab::metricsTableShowsTheStreamingMetrics() {
+    QTRY_VERIFY_WITH_TIMEOUT(m_dut->shownRun() != nullptr, 30000);
+    QVERIFY(m_dut->runAndWait(60000));
+    const sim::SimResult& r = m_dut->shownRun()->result;
+    QTableWidget* t = m_dut->metricsTable();
+    const int last = columnWith(t, QStringLiteral("3σ after, last"));
+    const int lastRed = columnWith(t, QStringLiteral("Reduction, last"));
+    const int ferr = columnWith(t, QStringLiteral("Max frequency error"));
+    const int proj = columnWith(t, QStringLiteral("Projections after settling"));
+    QVERIFY(last >= 0 && lastRed >= 0 && ferr >= 0 && proj >= 0);
+    const auto value = [t](int c) { return t->item(0, c)->data(Qt::UserRole).toDouble(); };
+    QCOMPARE(value(last), r.sigma3AfterLast);
+    QCOMPARE(value(lastRed), r.reductionLast);
+    QCOMPARE(value(ferr), r.maxFrequencyErrorAfterSettle);
+    QCOMPARE(value(proj), static_cast<double>(r.projectionsAfterSettle));
+    QVERIFY2(t->horizontalHeaderItem(last)->text().contains(QString::number(r.lastSeconds, 'g', 3)),
+             qPrintable(t->horizontalHeaderItem(last)->text()));
 }
 
 QTEST_MAIN(TestSimulationTab)
