@@ -25,6 +25,7 @@
 #include "ui/block_diagram.h"
 #include "ui/design_document.h"
 #include "ui/design_panel.h"
+#include "ui/eliding_label.h"
 #include "ui/export_dialog.h"
 #include "ui/file_controller.h"
 #include "ui/plot_helper.h"
@@ -97,7 +98,7 @@ MainWindow::MainWindow(DesignDocument* doc, QWidget* parent) : QMainWindow(paren
     m_stability->setObjectName(QStringLiteral("stabilityStatus"));
     m_robust = new QLabel();
     m_robust->setObjectName(QStringLiteral("robustStatus"));
-    m_warnings = new QLabel();
+    m_warnings = new ElidingLabel();
     m_warnings->setObjectName(QStringLiteral("warningsStatus"));
     statusBar()->addPermanentWidget(m_warnings, 1);
     statusBar()->addPermanentWidget(m_robust);
@@ -340,9 +341,8 @@ void MainWindow::updateStatus() {
     for (const std::string& s : m_doc->warnings()) {
         w << QString::fromStdString(s);
     }
-    m_warnings->setText(w.isEmpty() ? QString()
-                                    : tr("Warning: %1").arg(w.join(QStringLiteral("; "))));
-    m_warnings->setToolTip(w.join(QLatin1Char('\n')));
+    m_warnings->setFullText(w.isEmpty() ? QString()
+                                        : tr("Warning: %1").arg(w.join(QStringLiteral("; "))));
 }
 
 void MainWindow::showError(const QString& message) {

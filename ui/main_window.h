@@ -16,6 +16,7 @@ namespace waterbed::ui {
 class BlockDiagram;
 class DesignDocument;
 class DesignPanel;
+class ElidingLabel;
 class FileController;
 class PlotsWidget;
 class SimulationTab;
@@ -65,7 +66,7 @@ private:
     QDockWidget* m_diagramDock;
     QLabel* m_stability;
     QLabel* m_robust;
-    QLabel* m_warnings;
+    ElidingLabel* m_warnings;
     QAction* m_presentationAction = nullptr;
     bool m_presentation = false;
     QFont m_normalFont;

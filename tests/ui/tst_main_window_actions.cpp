@@ -1,6 +1,7 @@
 // The main window's actions: presentation mode, files through the window (File menu), the export
 // action. (Moved from tst_window_features.cpp, issue 10; fixture in window_fixture.h.)
 
+#include "ui/eliding_label.h"
 #include "window_fixture.h"
 
 #include <QDir>
@@ -29,6 +30,7 @@ private slots:
     void menuShortcutsWorkFromEveryWidget();
     void geometryAndSplittersAreRemembered();
     void exportDialogStartsInTheProjectFolder();
+    void longStatusWarningElidesWithTheFullTextInTheToolTip();
 };
 
 namespace {
@@ -419,6 +421,24 @@ void TestMainWindowActions::exportDialogStartsInTheProjectFolder() {
     QCOMPARE(QFileInfo(suggestion).absolutePath(), QFileInfo(path).absolutePath());
     QVERIFY2(QFileInfo(suggestion).fileName().startsWith(QStringLiteral("my")),
              qPrintable(suggestion));
+}
+
+// Issue 12 item 5: a long status warning was cut off (or widened the window).
+void TestMainWindowActions::longStatusWarningElidesWithTheFullTextInTheToolTip() {
+    auto* label = m_dut->findChild<waterbed::ui::ElidingLabel*>(QStringLiteral("warningsStatus"));
+    QVERIFY(label);
+    const QString full =
+        QStringLiteral("Warning: ") + QString(QStringLiteral("long text ")).repeated(60);
+    label->setFullText(full);
+    m_dut->resize(900, 600);
+    QTest::qWait(50);
+    QCoreApplication::processEvents();
+    QVERIFY(m_dut->width() <= 900);
+    QVERIFY2(label->text().endsWith(QChar(0x2026)), qPrintable(label->text()));
+    QVERIFY(label->fontMetrics().horizontalAdvance(label->text()) <= label->width());
+    QCOMPARE(label->toolTip(), full);
+    label->setFullText(QStringLiteral("short"));
+    QCOMPARE(label->text(), QStringLiteral("short"));
 }
 
 QTEST_MAIN(TestMainWindowActions)

@@ -86,7 +86,11 @@ void TestPlotsWidget::snapshotOverlaysEveryPlot() {
     // at a grid frequency.
     m_dut->plots()->setWaterbedDb(true);
     QCoreApplication::processEvents();
-    const QList<QPointF> bDb = seriesOf(plot("waterbedPlot"), pairs[3].b)->points();
+    // ... and its legend says so (issue 12 item 9: it said "ln" in dB mode).
+    QLineSeries* bDbSeries = seriesOf(plot("waterbedPlot"), QStringLiteral("B: |1 - z^-m Q| (dB)"));
+    QVERIFY(bDbSeries);
+    QVERIFY(!seriesOf(plot("waterbedPlot"), pairs[3].b));
+    const QList<QPointF> bDb = bDbSeries->points();
     QVERIFY(bDb.size() > 10);
     for (const QPointF& p : bDb) {
         const auto it = std::lower_bound(snapped.hz.begin(), snapped.hz.end(), p.x());
