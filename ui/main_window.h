@@ -16,6 +16,7 @@ namespace waterbed::ui {
 class BlockDiagram;
 class DesignDocument;
 class DesignPanel;
+class ElidingLabel;
 class FileController;
 class PlotsWidget;
 class SimulationTab;
@@ -26,6 +27,8 @@ class MainWindow : public QMainWindow {
 public:
     /// `doc` must outlive the window.
     explicit MainWindow(DesignDocument* doc, QWidget* parent = nullptr);
+    /// Remembers the geometry and the splitter positions (QSettings "window/...").
+    ~MainWindow() override;
 
     QSize sizeHint() const override { return {1400, 900}; }
 
@@ -42,10 +45,13 @@ public:
     void showExportDialog();
 
 protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
     void closeEvent(QCloseEvent* event) override;
 
 private:
     void buildMenus();
+    void restoreLayout();
+    void saveLayout() const;
     void updateStatus();
     void showError(const QString& message);
 
@@ -60,7 +66,7 @@ private:
     QDockWidget* m_diagramDock;
     QLabel* m_stability;
     QLabel* m_robust;
-    QLabel* m_warnings;
+    ElidingLabel* m_warnings;
     QAction* m_presentationAction = nullptr;
     bool m_presentation = false;
     QFont m_normalFont;
