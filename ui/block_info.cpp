@@ -144,12 +144,29 @@ QStringList inverseLines(const BlockContext& x) {
     const InverseRule& rule = x.doc.project().inverse;
     lines << tr("Nominal inverse P_n^-1 = z^-m Phat^-1(z^-1), stable (Y Prop. 3)");
     lines << QStringLiteral("z^-%1 Phat^-1(z^-1) = ").arg(inv.m) + tfText(x.loop.zmPhatInv);
-    lines << tr("m = %1; zeros of P_n outside the unit circle %2; gain matched at %3")
-                 .arg(inv.m)
-                 .arg(rule.kind == InverseRule::Kind::Move
-                          ? tr("moved to radius %1").arg(num(rule.rho))
-                          : tr("mirrored to 1/conj(z)"))
-                 .arg(rule.matchHz > 0 ? num(rule.matchHz) + " Hz" : tr("DC"));
+    switch (rule.kind) {
+        case InverseRule::Kind::Move:
+        case InverseRule::Kind::Mirror:
+            lines << tr("m = %1; zeros of P_n outside the unit circle %2; gain matched at %3")
+                         .arg(inv.m)
+                         .arg(rule.kind == InverseRule::Kind::Move
+                                  ? tr("moved to radius %1").arg(num(rule.rho))
+                                  : tr("mirrored to 1/conj(z)"))
+                         .arg(rule.matchHz > 0 ? num(rule.matchHz) + " Hz" : tr("DC"));
+            break;
+        case InverseRule::Kind::Given:
+            lines
+                << tr("m = %1; the inverse filter given in the project (inverse.given)").arg(inv.m);
+            break;
+        case InverseRule::Kind::Selective:
+            lines << tr("m = %1; selective inverse: FIR of %2 taps fitted over %3 to %4 Hz, "
+                        "fit error |z^m P F - 1| max %5, rms %6")
+                         .arg(inv.m)
+                         .arg(rule.taps)
+                         .arg(num(rule.fitLoHz), num(rule.fitHiHz), num(inv.fitErrorMax),
+                              num(inv.fitErrorRms));
+            break;
+    }
     for (const std::string& w : inv.warnings) {
         lines << QString::fromStdString(w);
     }
