@@ -390,6 +390,8 @@ ParsedTf parseMatlabTf(std::string_view text, const std::string& field) {
     return out;
 }
 
+// One pass over the lines of a coefficient file (three key syntaxes, comments, each key checked
+// with its line number); a hand-written parser reads best as one loop, hence ~175 lines.
 ParsedTf parseCoefficientText(std::string_view text, const std::string& source) {
     if (text.size() > kMaxTfTextBytes) {
         throw InputError(source, source + ": the file is longer than " +

@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "core/polynomial.h"
+#include "core/sim/indexing.h"
 
 namespace waterbed::sim {
 
@@ -85,7 +86,7 @@ constexpr int kMaxN = 16;
 void chebyshevPolyInPlace(const double* theta, int n, double* p) {
     double c[2 * kMaxN + 1];
     c[0] = 1.0;
-    c[2 * n] = 1.0;
+    c[2 * static_cast<std::size_t>(n)] = 1.0;
     for (int i = 1; i <= n; ++i) {
         c[i] = c[2 * n - i] = theta[i - 1];
     }
@@ -229,6 +230,8 @@ bool bracketedRoots(const double* p, int n, double xLo, double xHi, const cd* wa
 
 }  // namespace
 
+// Runs every sample without allocating: bracketing and Newton steps share the warm-start roots
+// and the scratch arrays, which is why this is one function of ~110 lines.
 bool checkThetaInPlace(const double* theta, int n, double xLo, double xHi, cd* warm, bool warmValid,
                        double* thetaOut) {
     if (n == 1) {
@@ -350,7 +353,7 @@ std::vector<double> internalModel(const std::vector<double>& theta) {
     const std::size_t n = theta.size();
     std::vector<double> c(2 * n + 1, 0.0);
     c[0] = 1.0;
-    c[2 * n] = 1.0;
+    c[2 * static_cast<std::size_t>(n)] = 1.0;
     for (std::size_t i = 1; i <= n; ++i) {
         c[i] = theta[i - 1];
         c[2 * n - i] = theta[i - 1];
@@ -494,10 +497,10 @@ QBuilder::QBuilder(const DesignSpec& spec, int n)
             }
         }
         const Eigen::MatrixXcd vi = v.fullPivLu().inverse();
-        m_vinv.resize(static_cast<std::size_t>(nb * nb));
+        m_vinv.resize(rowMajor(nb, 0, nb));
         for (int r = 0; r < nb; ++r) {
             for (int c = 0; c < nb; ++c) {
-                m_vinv[static_cast<std::size_t>(r * nb + c)] = vi(r, c);
+                m_vinv[rowMajor(r, c, nb)] = vi(r, c);
             }
         }
         m_xt.resize(static_cast<std::size_t>(nb));
@@ -517,8 +520,9 @@ QBuilder::QBuilder(const DesignSpec& spec, int n)
     m_aA.resize(static_cast<std::size_t>(len));
     m_aB.resize(static_cast<std::size_t>(len));
     m_c.resize(static_cast<std::size_t>(len));
-    m_k.resize(static_cast<std::size_t>(m_t + nb + 1));
-    m_r.resize(static_cast<std::size_t>(len + m_t + nb));
+    m_k.resize(static_cast<std::size_t>(m_t) + static_cast<std::size_t>(nb) + 1);
+    m_r.resize(static_cast<std::size_t>(len) + static_cast<std::size_t>(m_t) +
+               static_cast<std::size_t>(nb));
 }
 
 QCoeffs QBuilder::shape() const {
@@ -539,6 +543,8 @@ QCoeffs QBuilder::shape() const {
     return q;
 }
 
+// Per-sample rebuild of Q from theta on preallocated buffers (direct, multi-Q and eta stages in
+// one pass); about 90 lines because the stages share the power tables and the roots.
 bool QBuilder::build(const double* theta, QCoeffs& out) {
     const int n = m_n, len = 2 * n + 1, m = m_spec.m, nb = m_nb0;
     double* aA = m_aA.data();
@@ -594,8 +600,7 @@ bool QBuilder::build(const double* theta, QCoeffs& out) {
             for (int r = 0; r < nb; ++r) {
                 cd acc = 0.0;
                 for (int j = 0; j < nb; ++j) {
-                    acc += m_vinv[static_cast<std::size_t>(r * nb + j)] *
-                           m_rhs[static_cast<std::size_t>(j)];
+                    acc += m_vinv[rowMajor(r, j, nb)] * m_rhs[static_cast<std::size_t>(j)];
                 }
                 k[m_t + r] += acc.real();
             }
@@ -655,6 +660,8 @@ inline cd quad(double xj, double r, cd x) {
 }
 }  // namespace
 
+// The modal form of the same Q (poles, residues and FIR parts of each stage): longer than ~80
+// lines for the same reason as build(): one allocation-free pass over shared per-sample tables.
 bool QBuilder::buildModal(const double* theta, const double* x, ModalQ& out) {
     const int n = m_n;
     if (m_nb0 > 0) {
@@ -770,7 +777,8 @@ bool QBuilder::buildModal(const double* theta, const double* x, ModalQ& out) {
         }
         if (m == 0) {
             // The constant part of g (A_alpha - k0 A_beta) / A_alpha: leading coefficients.
-            out.fir[0][0] = g * (1.0 - m_spec.k0 * m_betaPow[2 * n] / m_alphaPow[2 * n]);
+            out.fir[0][0] = g * (1.0 - m_spec.k0 * m_betaPow[2 * static_cast<std::size_t>(n)] /
+                                           m_alphaPow[2 * static_cast<std::size_t>(n)]);
         }
         stage = 1;
     }
@@ -784,7 +792,7 @@ bool QBuilder::buildModal(const double* theta, const double* x, ModalQ& out) {
             }
             out.residue[stage][static_cast<std::size_t>(i)] = -eta * cmul(a, den[i]);
         }
-        out.fir[stage][0] = 1.0 - eta / m_alphaPow[2 * n];
+        out.fir[stage][0] = 1.0 - eta / m_alphaPow[2 * static_cast<std::size_t>(n)];
     }
     for (const auto& st : out.residue) {
         for (const cd& c : st) {
@@ -804,7 +812,8 @@ ModalQ modalShape(const QCoeffs& q, int n) {
     m.fir.resize(q.num.size());
     for (std::size_t s = 0; s < q.num.size(); ++s) {
         const std::size_t len = q.num[s].size();
-        m.fir[s].assign(len > static_cast<std::size_t>(2 * n) ? len - 2 * n : 0, 0.0);
+        const std::size_t n2 = 2 * static_cast<std::size_t>(n);
+        m.fir[s].assign(len > n2 ? len - n2 : 0, 0.0);
     }
     return m;
 }

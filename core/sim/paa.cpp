@@ -16,10 +16,11 @@ Paa::Paa(const PaaSettings& settings, double alphaPaa, double fs)
     const double fMax = m_s.fMaxHz > 0.0 ? m_s.fMaxHz : 0.5 * fs * (1.0 - 1e-3);
     m_wMin = toRad(fMin, fs);
     m_wMax = toRad(fMax, fs);
-    m_warmup = 2 * m_n + static_cast<std::int64_t>(std::ceil(3.0 / (1.0 - m_alpha)));
+    m_warmup = 2 * static_cast<std::int64_t>(m_n) +
+               static_cast<std::int64_t>(std::ceil(3.0 / (1.0 - m_alpha)));
     m_xLo = 2.0 * std::cos(m_wMax);
     m_xHi = 2.0 * std::cos(m_wMin);
-    m_alphaPow.resize(static_cast<std::size_t>(2 * m_n + 1));
+    m_alphaPow.resize(2 * static_cast<std::size_t>(m_n) + 1);
     for (int i = 0; i <= 2 * m_n; ++i) {
         m_alphaPow[static_cast<std::size_t>(i)] = std::pow(m_alpha, i);
     }
@@ -51,8 +52,8 @@ Paa::Paa(const PaaSettings& settings, double alphaPaa, double fs)
     m_fphi.assign(n, 0.0);
     m_varphi.assign(n, 0.0);
     m_len = 2 * m_n + 1;
-    m_wBuf.assign(static_cast<std::size_t>(2 * m_len), 0.0);
-    m_eBuf.assign(static_cast<std::size_t>(2 * m_len), 0.0);
+    m_wBuf.assign(2 * static_cast<std::size_t>(m_len), 0.0);
+    m_eBuf.assign(2 * static_cast<std::size_t>(m_len), 0.0);
 
     m_rho = 1.0 - 1.0 / static_cast<double>(std::max(1, m_s.normSamples));
     m_lambda = m_s.lambdaStart;
@@ -167,10 +168,10 @@ void Paa::setPreconditionerFrom(Eigen::MatrixXd R) {
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(R);
     Eigen::MatrixXd T = es.eigenvectors() *
                         es.eigenvalues().cwiseMax(1e-300).cwiseSqrt().cwiseInverse().asDiagonal();
-    m_T.assign(static_cast<std::size_t>(n * n), 0.0);
+    m_T.assign(rowMajor(n, 0, n), 0.0);
     for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
-            m_T[static_cast<std::size_t>(i * n + j)] = T(i, j);
+            m_T[rowMajor(i, j, n)] = T(i, j);
         }
     }
 }
@@ -217,7 +218,7 @@ std::vector<double> Paa::gainMatrix() const {
 double Paa::gainTrace() const {
     double t = 0.0;
     for (int i = 0; i < m_n; ++i) {
-        t += m_F[static_cast<std::size_t>(i * m_n + i)];
+        t += m_F[rowMajor(i, i, m_n)];
     }
     return t;
 }
@@ -228,7 +229,7 @@ void Paa::gainUpdate(const double* phiTheta, double err, double sign) {
     for (int j = 0; j < n; ++j) {
         double acc = 0.0;
         for (int i = 0; i < n; ++i) {
-            acc += m_T[static_cast<std::size_t>(i * n + j)] * phiTheta[i];
+            acc += m_T[rowMajor(i, j, n)] * phiTheta[i];
         }
         m_phiEta[static_cast<std::size_t>(j)] = acc;
     }
@@ -237,7 +238,7 @@ void Paa::gainUpdate(const double* phiTheta, double err, double sign) {
     for (int i = 0; i < n; ++i) {
         double acc = 0.0;
         for (int j = 0; j < n; ++j) {
-            acc += m_F[static_cast<std::size_t>(i * n + j)] * phi[j];
+            acc += m_F[rowMajor(i, j, n)] * phi[j];
         }
         m_fphi[static_cast<std::size_t>(i)] = acc;
         d += phi[i] * acc;
@@ -247,7 +248,7 @@ void Paa::gainUpdate(const double* phiTheta, double err, double sign) {
     for (int i = 0; i < n; ++i) {
         double acc = 0.0;
         for (int j = 0; j < n; ++j) {
-            acc += m_T[static_cast<std::size_t>(i * n + j)] * m_fphi[static_cast<std::size_t>(j)];
+            acc += m_T[rowMajor(i, j, n)] * m_fphi[static_cast<std::size_t>(j)];
         }
         m_theta[static_cast<std::size_t>(i)] += g * acc;
     }
@@ -262,11 +263,11 @@ void Paa::gainUpdate(const double* phiTheta, double err, double sign) {
     for (int i = 0; i < n; ++i) {
         const double ci = c * m_fphi[static_cast<std::size_t>(i)];
         for (int j = i; j < n; ++j) {
-            double& f = m_F[static_cast<std::size_t>(i * n + j)];
+            double& f = m_F[rowMajor(i, j, n)];
             f = il * (f - ci * m_fphi[static_cast<std::size_t>(j)]);
-            m_F[static_cast<std::size_t>(j * n + i)] = f;
+            m_F[rowMajor(j, i, n)] = f;
         }
-        trace += m_F[static_cast<std::size_t>(i * n + i)];
+        trace += m_F[rowMajor(i, i, n)];
     }
     // The bound is the trace of the running algorithm's own F(0): with n > tones one direction
     // of theta has no excitation but the sensor noise, F grows in it as lambda^-k, and a bound
@@ -350,6 +351,10 @@ void Paa::project() {
     std::copy(m_theta.begin(), m_theta.end(), m_thetaGood.begin());
 }
 
+// One sample of the PAA, in the order of O eq. (19)-(36): RLS or output-error step, the
+// a-posteriori error, the hand-over, projection. Longer than ~80 lines on purpose: it is the
+// per-sample hot path over preallocated state, and the steps share the history position and the
+// regressors; split, each piece would take half a dozen of them as arguments.
 void Paa::update(double w) {
     if (m_shadow) {
         m_shadow->update(w);  // sample by sample in step with this PAA (same history position)
@@ -361,8 +366,10 @@ void Paa::update(double w) {
     ++m_k;
     const int n = m_n, n2 = 2 * m_n;
     m_pos = (m_pos - 1 + m_len) % m_len;
-    m_wBuf[static_cast<std::size_t>(m_pos)] = m_wBuf[static_cast<std::size_t>(m_pos + m_len)] = w;
-    m_eBuf[static_cast<std::size_t>(m_pos)] = m_eBuf[static_cast<std::size_t>(m_pos + m_len)] = 0.0;
+    m_wBuf[static_cast<std::size_t>(m_pos)] =
+        m_wBuf[static_cast<std::size_t>(m_pos) + static_cast<std::size_t>(m_len)] = w;
+    m_eBuf[static_cast<std::size_t>(m_pos)] =
+        m_eBuf[static_cast<std::size_t>(m_pos) + static_cast<std::size_t>(m_len)] = 0.0;
     m_ms = m_rho * m_ms + (1.0 - m_rho) * w * w;
     m_msWeight = m_rho * m_msWeight + (1.0 - m_rho);
     // The output error e = A / A_alpha w (O eq. 26) and the filtered regressors run from the
@@ -476,7 +483,8 @@ void Paa::update(double w) {
         recover();
         return;
     }
-    m_eBuf[static_cast<std::size_t>(m_pos)] = m_eBuf[static_cast<std::size_t>(m_pos + m_len)] = e;
+    m_eBuf[static_cast<std::size_t>(m_pos)] =
+        m_eBuf[static_cast<std::size_t>(m_pos) + static_cast<std::size_t>(m_len)] = e;
     const bool rlsPhase = m_s.algorithm == PaaAlgorithm::RlsThenOe && !m_oe;
     if (rlsPhase) {
         // The output-error PAA from the initial guesses runs alongside the RLS phase; at the

@@ -14,6 +14,8 @@
 #include <optional>
 #include <vector>
 
+#include "core/sim/indexing.h"
+
 namespace waterbed::sim {
 
 enum class PaaAlgorithm {
@@ -130,8 +132,12 @@ private:
     void adoptShadow();
     void watchForChange(double e2);
     void startShadow();
-    double hist(int lag) const { return m_wBuf[static_cast<std::size_t>(m_pos + lag)]; }
-    double ehist(int lag) const { return m_eBuf[static_cast<std::size_t>(m_pos + lag)]; }
+    double hist(int lag) const {
+        return m_wBuf[static_cast<std::size_t>(m_pos) + static_cast<std::size_t>(lag)];
+    }
+    double ehist(int lag) const {
+        return m_eBuf[static_cast<std::size_t>(m_pos) + static_cast<std::size_t>(lag)];
+    }
 
     PaaSettings m_s;
     int m_n;

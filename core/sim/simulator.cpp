@@ -123,6 +123,8 @@ std::string lengthField(const Scenario& s) {
 
 }  // namespace
 
+// Builds every block of the loop (plant, controller, inverse, Q, PAA, disturbance, metrics,
+// trace) once, in dependency order; a straight-line sequence, kept in one place (~130 lines).
 SimContext::SimContext(const LoopDescription& desc, const Scenario& scenario, const SimOptions& opt)
     : m_desc(desc),
       m_sc(resolveScenario(desc, scenario)),
