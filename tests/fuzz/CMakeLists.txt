@@ -10,6 +10,7 @@ target_link_libraries(project_fuzz PRIVATE waterbed_io)
 
 # The option handling of app/ (compiled in: app/ is an executable, not a library).
 add_executable(cli_fuzz cli_fuzz.cpp ${PROJECT_SOURCE_DIR}/app/cli_common.cpp
+                        ${PROJECT_SOURCE_DIR}/app/loop_options.cpp
                         ${PROJECT_SOURCE_DIR}/app/command.cpp)
 target_include_directories(cli_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(cli_fuzz PRIVATE waterbed_io)
