@@ -142,9 +142,17 @@ TEST(CliLoop, MeasuredFrfSampledFromTheModel) {
 TEST(CliLoop, MatAndCoefficientFiles) {
     const QString mat =
         QStringLiteral(WATERBED_SOURCE_DIR "/tests/io/data/active-suspension/model_sec.mat");
-    // The benchmark's secondary path (zinv), 800 Hz from the file's Ts; C = 0.
-    const QJsonObject o = json(runWaterbed({"design", "--plant-mat", mat + ":B,A", "--mat-form",
-                                            "zinv", "--band", "70", "--alpha", "0.95", "--json"}));
+    // The benchmark's secondary path (zinv), 800 Hz from the file's Ts; C = 0. Its double zero at
+    // DC is read: the default nominal inverse (gain matched at DC) is refused, naming the field.
+    const ProcessResult dc = runWaterbed({"design", "--plant-mat", mat + ":B,A", "--mat-form",
+                                          "zinv", "--band", "70", "--alpha", "0.95", "--json"});
+    EXPECT_EQ(dc.exitCode, 2);
+    EXPECT_TRUE(dc.err.contains("inverse.matchHz")) << dc.err.toStdString();
+    EXPECT_TRUE(dc.err.contains("1.73e-17")) << dc.err.toStdString();
+    // On the active-suspension preset (a selective inverse) the same .mat plant designs at 800 Hz.
+    const QJsonObject o =
+        json(runWaterbed({"design", "--preset", "active-suspension", "--plant-mat", mat + ":B,A",
+                          "--mat-form", "zinv", "--band", "70", "--alpha", "0.95", "--json"}));
     EXPECT_EQ(o["design"].toObject()["fs"].toDouble(), 800.0);
     QTemporaryDir dir;
     const QString coef = dir.filePath("p.txt");
