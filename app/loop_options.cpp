@@ -60,7 +60,10 @@ std::optional<ParsedTf> roleTf(const CommandLine& cl, const Role& r) {
         return out;
     }
     const std::string f = "--" + mat.toStdString();
-    const auto [path, names] = io::splitMatSpec(cl.value(mat), f);
+    // Not a structured binding: clang 14 cannot capture bindings in the lambda below.
+    const auto spec = io::splitMatSpec(cl.value(mat), f);
+    const auto& path = spec.first;
+    const auto& names = spec.second;
     TfSpec::Form form = TfSpec::Form::Z;
     if (cl.isSet(QStringLiteral("mat-form"))) {
         form = choiceOption(cl, QStringLiteral("mat-form"), io::kTfFormNames);

@@ -180,13 +180,13 @@ NominalInverse selectiveInverse(const TransferFunction& plant, double fs, int m,
         const double w = ws[static_cast<std::size_t>(k)];
         for (int l = 0; l < L; ++l) {
             const cplx a = sw * gs[static_cast<std::size_t>(k)] * std::polar(1.0, -l * w);
-            M(2 * k, l) = a.real();
-            M(2 * k + 1, l) = a.imag();
+            M(2 * Eigen::Index{k}, l) = a.real();
+            M(2 * Eigen::Index{k} + 1, l) = a.imag();
         }
         if (in[static_cast<std::size_t>(k)]) {
             const cplx target = std::polar(1.0, -m * w);
-            t(2 * k) = target.real();
-            t(2 * k + 1) = target.imag();
+            t(2 * Eigen::Index{k}) = target.real();
+            t(2 * Eigen::Index{k} + 1) = target.imag();
         }
     }
     for (int l = 0; l < L; ++l) {

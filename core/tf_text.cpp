@@ -465,7 +465,10 @@ ParsedTf parseCoefficientText(std::string_view text, const std::string& source) 
         return nullptr;
     };
     auto where = [&](const Entry* e) { return source + ":" + std::to_string(e->line); };
-    for (const auto& [name, e] : entries) {
+    for (const auto& entry : entries) {
+        // Named, not a structured binding: clang 14 cannot capture bindings in the lambda below.
+        const std::string& name = entry.first;
+        const Entry& e = entry.second;
         static const char* const kKnown[] = {
             "num",  "numerator",  "b",         "den",     "denominator",  "a",    "zeros",
             "z",    "poles",      "p",         "k",       "gain",         "ts",   "fs",
