@@ -7,6 +7,7 @@ add_library(waterbed_io STATIC
   sim_csv.cpp
   loop_import.cpp
   mat_import.cpp
+  mat_reader.cpp
   json_text.cpp
   number_text.cpp
 )

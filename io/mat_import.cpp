@@ -1,8 +1,8 @@
 #include "io/mat_import.h"
 
-#include <matio.h>
-
 #include <QFile>
+#include <QFileInfo>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -10,19 +10,11 @@
 
 #include "core/errors.h"
 #include "io/errors.h"
+#include "io/mat_reader.h"
 
 namespace waterbed::io {
 
 namespace {
-
-struct MatCloser {
-    void operator()(mat_t* m) const { Mat_Close(m); }
-};
-struct VarFreer {
-    void operator()(matvar_t* v) const { Mat_VarFree(v); }
-};
-using MatFile = std::unique_ptr<mat_t, MatCloser>;
-using MatVar = std::unique_ptr<matvar_t, VarFreer>;
 
 constexpr qint64 kMaxMatFileMiB = 64;
 constexpr qint64 kMaxMatFileBytes = kMaxMatFileMiB * 1024 * 1024;
@@ -92,116 +84,35 @@ bool v5TagsFit(const QByteArray& b) {
     return true;
 }
 
-MatFile openMat(const QString& path) {
+/// The variables of `path`, read in a separate process (io/mat_reader.h) after the checks that
+/// give a precise message: a regular file, at most kMaxMatFileMiB, v5 tags that fit.
+std::vector<MatEntry> readEntries(const QString& path) {
+    const std::string p = path.toStdString();
+    const QFileInfo info(path);
+    if (info.exists() && !info.isFile()) {
+        throw IoError("cannot read " + p + ": not a regular file");
+    }
     QFile file(path);
     if (file.open(QIODevice::ReadOnly)) {
         if (file.size() > kMaxMatFileBytes) {
-            throw IoError("cannot read " + path.toStdString() + ": larger than " +
-                          std::to_string(kMaxMatFileMiB) +
+            throw IoError("cannot read " + p + ": larger than " + std::to_string(kMaxMatFileMiB) +
                           " MiB (a .mat file of transfer functions is a few KB)");
         }
         if (!v5TagsFit(file.readAll())) {
-            throw IoError("cannot read " + path.toStdString() +
+            throw IoError("cannot read " + p +
                           ": not a valid .mat file (a data element claims more bytes than the "
                           "file holds)");
         }
     }
-    const QByteArray p = path.toLocal8Bit();
-    MatFile f(Mat_Open(p.constData(), MAT_ACC_RDONLY));
-    if (!f) {
-        throw IoError("cannot read " + path.toStdString() +
-                      ": not a MATLAB/Octave .mat file (v5, v7 or v7.3), or it cannot be opened");
-    }
-    return f;
-}
-
-bool isNumeric(matio_classes c) {
-    switch (c) {
-        case MAT_C_DOUBLE:
-        case MAT_C_SINGLE:
-        case MAT_C_INT8:
-        case MAT_C_UINT8:
-        case MAT_C_INT16:
-        case MAT_C_UINT16:
-        case MAT_C_INT32:
-        case MAT_C_UINT32:
-        case MAT_C_INT64:
-        case MAT_C_UINT64:
-            return true;
-        default:
-            return false;
-    }
-}
-
-const char* className(matio_classes c) {
-    switch (c) {
-        case MAT_C_DOUBLE:
-            return "double";
-        case MAT_C_SINGLE:
-            return "single";
-        case MAT_C_INT8:
-            return "int8";
-        case MAT_C_UINT8:
-            return "uint8";
-        case MAT_C_INT16:
-            return "int16";
-        case MAT_C_UINT16:
-            return "uint16";
-        case MAT_C_INT32:
-            return "int32";
-        case MAT_C_UINT32:
-            return "uint32";
-        case MAT_C_INT64:
-            return "int64";
-        case MAT_C_UINT64:
-            return "uint64";
-        case MAT_C_CHAR:
-            return "char";
-        case MAT_C_STRUCT:
-            return "struct";
-        case MAT_C_CELL:
-            return "cell";
-        case MAT_C_SPARSE:
-            return "sparse (store it as a full vector)";
-        default:
-            return "other";
-    }
-}
-
-/// Element i of a real data block of class `c`, as a double.
-double element(const void* data, matio_classes c, std::size_t i) {
-    switch (c) {
-        case MAT_C_DOUBLE:
-            return static_cast<const double*>(data)[i];
-        case MAT_C_SINGLE:
-            return static_cast<const float*>(data)[i];
-        case MAT_C_INT8:
-            return static_cast<const mat_int8_t*>(data)[i];
-        case MAT_C_UINT8:
-            return static_cast<const mat_uint8_t*>(data)[i];
-        case MAT_C_INT16:
-            return static_cast<const mat_int16_t*>(data)[i];
-        case MAT_C_UINT16:
-            return static_cast<const mat_uint16_t*>(data)[i];
-        case MAT_C_INT32:
-            return static_cast<const mat_int32_t*>(data)[i];
-        case MAT_C_UINT32:
-            return static_cast<const mat_uint32_t*>(data)[i];
-        case MAT_C_INT64:
-            return static_cast<double>(static_cast<const mat_int64_t*>(data)[i]);
-        case MAT_C_UINT64:
-            return static_cast<double>(static_cast<const mat_uint64_t*>(data)[i]);
-        default:
-            return NAN;
-    }
+    return readMatEntries(p, kMaxMatVectorElements);
 }
 
 /// The number of elements of a variable with at most one dimension above 1 (nullopt: a matrix).
-std::optional<std::size_t> vectorLength(const matvar_t* v) {
+std::optional<std::size_t> vectorLength(const MatEntry& v) {
     std::size_t n = 1, big = 0;
-    for (int i = 0; i < v->rank; ++i) {
-        n *= v->dims[i];
-        big += v->dims[i] > 1 ? 1 : 0;
+    for (const std::size_t d : v.dims) {
+        n = d != 0 && n > SIZE_MAX / d ? SIZE_MAX : n * d;
+        big += d > 1 ? 1 : 0;
     }
     if (big > 1) {
         return std::nullopt;
@@ -209,12 +120,73 @@ std::optional<std::size_t> vectorLength(const matvar_t* v) {
     return n;
 }
 
-std::string dimsText(const matvar_t* v) {
+std::string dimsText(const MatEntry& v) {
     std::string s;
-    for (int i = 0; i < v->rank; ++i) {
-        s += (i ? "x" : "") + std::to_string(v->dims[i]);
+    for (std::size_t i = 0; i < v.dims.size(); ++i) {
+        s += (i ? "x" : "") + std::to_string(v.dims[i]);
     }
     return s;
+}
+
+std::vector<MatVariable> numericVariables(const std::vector<MatEntry>& entries) {
+    std::vector<MatVariable> out;
+    for (const MatEntry& v : entries) {
+        if (!v.numeric || v.name.empty()) {
+            continue;
+        }
+        MatVariable m;
+        m.name = v.name;
+        m.rows = v.dims.empty() ? 0 : v.dims[0];
+        m.cols = 1;
+        for (std::size_t i = 1; i < v.dims.size(); ++i) {
+            m.cols *= v.dims[i];
+        }
+        m.complex = v.complex;
+        m.className = v.className;
+        out.push_back(std::move(m));
+    }
+    return out;
+}
+
+std::vector<cplx> vectorOf(const std::vector<MatEntry>& entries, const QString& path,
+                           const std::string& name, const std::string& field, bool allowComplex) {
+    const std::string what = field + ": variable '" + name + "' of " + path.toStdString();
+    const auto v = std::find_if(entries.begin(), entries.end(),
+                                [&](const MatEntry& e) { return e.name == name; });
+    if (v == entries.end()) {
+        std::string names;
+        for (const MatVariable& m : numericVariables(entries)) {
+            names += (names.empty() ? "" : ", ") + m.name;
+        }
+        throw InputError(field, what + " does not exist (numeric variables: " +
+                                    (names.empty() ? std::string("none") : names) + ")");
+    }
+    if (!v->numeric) {
+        throw InputError(field, what + " is " + v->className + ", not numeric");
+    }
+    const std::optional<std::size_t> n = vectorLength(*v);
+    if (!n) {
+        throw InputError(
+            field, what + " is a " + dimsText(*v) + " matrix; expected a row or column vector");
+    }
+    if (*n > kMaxMatVectorElements) {
+        throw InputError(field, what + " has " + std::to_string(*n) +
+                                    " elements: allowed at most " +
+                                    std::to_string(kMaxMatVectorElements));
+    }
+    if (v->complex && !allowComplex) {
+        throw InputError(field, what + " is complex; coefficients must be real");
+    }
+    if (!v->loaded || v->data.size() != *n) {
+        throw IoError("cannot read " + what + ": its data could not be loaded");
+    }
+    for (std::size_t i = 0; i < v->data.size(); ++i) {
+        if (!std::isfinite(v->data[i].real()) || !std::isfinite(v->data[i].imag())) {
+            throw InputError(
+                field, what + ": element " + std::to_string(i + 1) + " is not finite (NaN or Inf)");
+        }
+    }
+    return v->data;
 }
 
 std::vector<std::string> splitNames(const std::string& names) {
@@ -232,86 +204,12 @@ std::vector<std::string> splitNames(const std::string& names) {
 }  // namespace
 
 std::vector<MatVariable> listMatVariables(const QString& path) {
-    MatFile f = openMat(path);
-    std::vector<MatVariable> out;
-    while (matvar_t* raw = Mat_VarReadNextInfo(f.get())) {
-        MatVar v(raw);
-        if (!isNumeric(v->class_type) || v->name == nullptr) {
-            continue;
-        }
-        MatVariable m;
-        m.name = v->name;
-        m.rows = v->rank > 0 ? v->dims[0] : 0;
-        m.cols = 1;
-        for (int i = 1; i < v->rank; ++i) {
-            m.cols *= v->dims[i];
-        }
-        m.complex = v->isComplex != 0;
-        m.className = className(v->class_type);
-        out.push_back(std::move(m));
-    }
-    return out;
+    return numericVariables(readEntries(path));
 }
 
 std::vector<cplx> readMatVector(const QString& path, const std::string& name,
                                 const std::string& field, bool allowComplex) {
-    MatFile f = openMat(path);
-    // The header first (no data): libmatio allocates what the header claims before it reads,
-    // so a 500-byte file claiming a 1x16777216 complex vector cost 268 MB and seconds
-    // (found by tests/fuzz/mat_fuzz, issue 11). Refuse such a variable before its data is read.
-    MatVar v(Mat_VarReadInfo(f.get(), name.c_str()));
-    const std::string what = field + ": variable '" + name + "' of " + path.toStdString();
-    if (!v) {
-        std::string names;
-        for (const MatVariable& m : listMatVariables(path)) {
-            names += (names.empty() ? "" : ", ") + m.name;
-        }
-        throw InputError(field, what + " does not exist (numeric variables: " +
-                                    (names.empty() ? std::string("none") : names) + ")");
-    }
-    if (!isNumeric(v->class_type)) {
-        throw InputError(field, what + " is " + className(v->class_type) + ", not numeric");
-    }
-    const std::optional<std::size_t> n = vectorLength(v.get());
-    if (!n) {
-        throw InputError(field, what + " is a " + dimsText(v.get()) +
-                                    " matrix; expected a row or column vector");
-    }
-    if (*n > kMaxMatVectorElements) {
-        throw InputError(field, what + " has " + std::to_string(*n) +
-                                    " elements: allowed at most " +
-                                    std::to_string(kMaxMatVectorElements));
-    }
-    if (v->isComplex && !allowComplex) {
-        throw InputError(field, what + " is complex; coefficients must be real");
-    }
-    v.reset(Mat_VarRead(f.get(), name.c_str()));
-    if (!v || vectorLength(v.get()) != n) {
-        throw IoError("cannot read " + what + ": its data could not be loaded");
-    }
-    std::vector<cplx> out(*n);
-    if (*n > 0) {
-        if (v->data == nullptr) {
-            throw IoError("cannot read " + what + ": its data could not be loaded");
-        }
-        if (v->isComplex) {
-            const auto* s = static_cast<const mat_complex_split_t*>(v->data);
-            for (std::size_t i = 0; i < *n; ++i) {
-                out[i] = {element(s->Re, v->class_type, i), element(s->Im, v->class_type, i)};
-            }
-        } else {
-            for (std::size_t i = 0; i < *n; ++i) {
-                out[i] = element(v->data, v->class_type, i);
-            }
-        }
-    }
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        if (!std::isfinite(out[i].real()) || !std::isfinite(out[i].imag())) {
-            throw InputError(
-                field, what + ": element " + std::to_string(i + 1) + " is not finite (NaN or Inf)");
-        }
-    }
-    return out;
+    return vectorOf(readEntries(path), path, name, field, allowComplex);
 }
 
 std::pair<QString, std::string> splitMatSpec(const QString& spec, const std::string& field) {
@@ -332,10 +230,11 @@ ParsedTf importMatTf(const QString& path, const std::string& names, TfSpec::Form
             throw InputError(field, field + ": empty variable name in '" + names + "'");
         }
     }
+    const std::vector<MatEntry> entries = readEntries(path);  // one read for all the variables
     ParsedTf out;
     auto reals = [&](const std::string& name) {
         std::vector<double> r;
-        for (const cplx& c : readMatVector(path, name, field, false)) {
+        for (const cplx& c : vectorOf(entries, path, name, field, false)) {
             r.push_back(c.real());
         }
         return r;
@@ -350,8 +249,8 @@ ParsedTf importMatTf(const QString& path, const std::string& names, TfSpec::Form
     } else if (n.size() == 3) {
         out.spec.form = form == TfSpec::Form::S ? TfSpec::Form::S : TfSpec::Form::Zpk;
         out.spec.sFactored = form == TfSpec::Form::S;
-        out.spec.zeros = readMatVector(path, n[0], field, true);
-        out.spec.poles = readMatVector(path, n[1], field, true);
+        out.spec.zeros = vectorOf(entries, path, n[0], field, true);
+        out.spec.poles = vectorOf(entries, path, n[1], field, true);
         const std::vector<double> k = reals(n[2]);
         if (k.size() != 1) {
             throw InputError(field, field + ": variable '" + n[2] + "' (k) must be a scalar");
@@ -363,7 +262,7 @@ ParsedTf importMatTf(const QString& path, const std::string& names, TfSpec::Form
                                     "(Z,P,K), got '" +
                                     names + "'");
     }
-    for (const MatVariable& m : listMatVariables(path)) {
+    for (const MatVariable& m : numericVariables(entries)) {
         if ((m.name == "Ts" || m.name == "ts") && m.rows * m.cols == 1 && !m.complex) {
             const double ts = reals(m.name).front();
             if (ts > 0) {

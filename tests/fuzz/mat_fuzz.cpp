@@ -1,8 +1,9 @@
 // libFuzzer target: the .mat importer of io/mat_import.h (issue 11). libmatio reads files only
 // (no in-memory API in 1.5), so each input is written to one temporary file of this process and
 // read from there: the variable list, every variable as a vector, num/den and z/p/k from the
-// first variables, and the transfer function built. Any input must end in finite vectors, an
-// InputError naming its field or an IoError; a crash, a sanitizer report or any other exception
+// first variables, and the transfer function built. The libraries run in a forked child
+// (io/mat_reader.h), so this process sees only their reply. Any input must end in finite vectors,
+// an InputError naming its field or an IoError; a crash, a sanitizer report or any other exception
 // is a finding. Only Waterbed's code is instrumented: libmatio, zlib and HDF5 are Debian's.
 
 #include <unistd.h>
@@ -58,46 +59,15 @@ void importTf(const QString& path, const std::string& names, waterbed::TfSpec::F
     }
 }
 
-/// Whether a v5 file has a compressed (miCOMPRESSED, v7) top-level element. Those are left out:
-/// libmatio allocates what the tags inside the zlib stream claim before Waterbed sees them (a
-/// 326-byte file made it malloc 2.5 GB), and io/mat_import checks only uncompressed tags. A known
-/// gap (issue 11's note), not something this target can keep finding run after run.
-bool hasCompressedV5Element(const std::uint8_t* d, std::size_t size) {
-    if (size < 128 || d[124] != 0 || d[125] != 1) {
-        return false;
-    }
-    const bool big = d[126] == 'M' && d[127] == 'I';
-    const auto u32 = [&](std::size_t at) {
-        std::uint32_t v = 0;
-        for (std::size_t i = 0; i < 4; ++i) {
-            v = (v << 8) | d[at + (big ? i : 3 - i)];
-        }
-        return v;
-    };
-    std::size_t off = 128;
-    while (off + 8 <= size) {
-        const std::uint32_t type = u32(off), n = u32(off + 4);
-        if ((type >> 16) != 0) {
-            off += 8;
-            continue;
-        }
-        if (type == 15) {
-            return true;
-        }
-        off += 8 + (static_cast<std::size_t>(n) + 7) / 8 * 8;
-    }
-    return false;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace waterbed;
-    // Only uncompressed v5 files, the part io/mat_import checks before libmatio reads it: v7.3
-    // files go to libhdf5, which a malformed one overflows a heap buffer in (H5O__msg_iterate_real,
-    // Debian's 1.10.8, found here on 2026-12-18) and nothing of Waterbed's can check first.
-    const bool v5 = size >= 128 && data[124] == 0 && data[125] == 1;
-    if (size > 65536 || !v5 || hasCompressedV5Element(data, size) || !writeScratch(data, size)) {
+    // Every input, v5, compressed v7 and v7.3 (HDF5) alike: libmatio and libhdf5 run in the bounded
+    // child of io/mat_reader, so what they do with a hostile file (2.5-8.5 GB mallocs, a heap
+    // overflow in libhdf5 1.10.8, all found here on 2026-12-18) ends there; what this target
+    // checks is Waterbed's side: the tag checks, the reply parser, and the errors.
+    if (size > 65536 || !writeScratch(data, size)) {
         return 0;
     }
     const QString path = QString::fromStdString(scratchPath());
@@ -107,7 +77,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const io::IoError&) {
         return 0;
     }
-    for (std::size_t i = 0; i < vars.size() && i < 8; ++i) {
+    for (std::size_t i = 0; i < vars.size() && i < 4; ++i) {
         try {
             fuzz::requireFinite(kTarget,
                                 io::readMatVector(path, vars[i].name, "--plant-mat", true));

@@ -14,6 +14,7 @@ add_executable(io_tests
   atomic_file_test.cpp
   loop_import_test.cpp
   mat_import_test.cpp
+  mat_reader_test.cpp
 )
 target_include_directories(io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(io_tests PRIVATE waterbed_io GTest::gtest_main PkgConfig::MATIO)
