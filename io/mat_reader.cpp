@@ -8,9 +8,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -222,6 +224,22 @@ std::optional<std::string> childRead(const char* path, std::size_t maxVectorElem
 constexpr int kExitThrew = 4;
 constexpr int kExitWriteFailed = 5;
 
+// The sanitizers' interface (weak: null when no sanitizer is linked).
+// NOLINTNEXTLINE(bugprone-reserved-identifier): the name the sanitizer runtimes export
+extern "C" void __sanitizer_set_death_callback(void (*callback)()) __attribute__((weak));
+
+/// The parent's crash handlers (a sanitizer's, a fuzzer's that saves the input as a finding, a
+/// crash reporter's) are not the child's: a crash in the libraries ends the child by its signal,
+/// and the parent reports it.
+void dropCrashHandlers() {
+    for (const int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT}) {
+        std::signal(sig, SIG_DFL);
+    }
+    if (__sanitizer_set_death_callback != nullptr) {
+        __sanitizer_set_death_callback(nullptr);
+    }
+}
+
 /// Caps the child: address space `extra` bytes above what it inherited (not under ASan, whose
 /// shadow memory is terabytes of reservations), CPU seconds, no core file.
 void limitChild(const ChildLimits& limits) {
@@ -249,6 +267,7 @@ void limitChild(const ChildLimits& limits) {
 
 [[noreturn]] void runChild(int fd, const std::function<std::optional<std::string>()>& work,
                            const ChildLimits& limits) {
+    dropCrashHandlers();
     limitChild(limits);
     std::optional<std::string> reply;
     try {
@@ -275,33 +294,55 @@ void limitChild(const ChildLimits& limits) {
 
 // ---- the parent ----
 
-/// Reads the child's reply until EOF, the deadline or kMaxReplyBytes. Returns false on timeout.
-bool readReply(int fd, std::string& out, std::chrono::steady_clock::time_point deadline) {
+/// Resident bytes of process `pid` ("self" for this one), 0 if unknown.
+std::size_t residentBytes(const std::string& pid) {
+    unsigned long size = 0, resident = 0;
+    if (std::FILE* statm = std::fopen(("/proc/" + pid + "/statm").c_str(), "r")) {
+        if (std::fscanf(statm, "%lu %lu", &size, &resident) != 2) {
+            resident = 0;
+        }
+        std::fclose(statm);
+    }
+    return static_cast<std::size_t>(resident) * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+}
+
+enum class Wait { Eof, Timeout, Memory };
+
+/// Reads the child's reply until EOF, the deadline, kMaxReplyBytes, or the child's resident
+/// memory above `maxResident` (checked every 20 ms: the cap that also holds under ASan, where no
+/// address-space limit can be set).
+Wait readReply(int fd, std::string& out, std::chrono::steady_clock::time_point deadline, pid_t pid,
+               std::size_t maxResident) {
     char buf[65536];
+    const std::string child = std::to_string(pid);
+    auto nextWatch = std::chrono::steady_clock::now();
     for (;;) {
         const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
             deadline - std::chrono::steady_clock::now());
         if (left.count() <= 0) {
-            return false;
+            return Wait::Timeout;
+        }
+        if (std::chrono::steady_clock::now() >= nextWatch) {
+            if (residentBytes(child) > maxResident) {
+                return Wait::Memory;
+            }
+            nextWatch = std::chrono::steady_clock::now() + std::chrono::milliseconds(20);
         }
         pollfd p{fd, POLLIN, 0};
-        const int r = ::poll(&p, 1, static_cast<int>(left.count()));
-        if (r < 0 && errno == EINTR) {
+        const int r = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 20)));
+        if (r == 0 || (r < 0 && errno == EINTR)) {
             continue;
         }
-        if (r <= 0) {
-            return r == 0 ? false : true;
-        }
-        const ssize_t k = ::read(fd, buf, sizeof buf);
+        const ssize_t k = r < 0 ? 0 : ::read(fd, buf, sizeof buf);
         if (k < 0 && errno == EINTR) {
             continue;
         }
         if (k <= 0) {
-            return true;
+            return Wait::Eof;
         }
         out.append(buf, static_cast<std::size_t>(k));
         if (out.size() > kMaxReplyBytes) {
-            return true;  // parsed as malformed below
+            return Wait::Eof;  // refused below
         }
     }
 }
@@ -391,9 +432,13 @@ std::optional<std::vector<MatEntry>> parseReply(const std::string& s,
 }
 
 /// Why the child failed, in words.
-std::string childFailure(int status, bool timedOut, const ChildLimits& limits) {
-    if (timedOut) {
+std::string childFailure(int status, Wait wait, const ChildLimits& limits) {
+    if (wait == Wait::Timeout) {
         return "took longer than " + std::to_string(limits.seconds) + " s and was stopped";
+    }
+    if (wait == Wait::Memory) {
+        return "used more than " + std::to_string(limits.extraResidentBytes >> 20) +
+               " MiB of memory and was stopped";
     }
     if (WIFSIGNALED(status)) {
         const int sig = WTERMSIG(status);
@@ -419,6 +464,7 @@ ChildResult runBounded(const std::function<std::optional<std::string>()>& work,
         return out;
     }
     std::fflush(nullptr);  // nothing buffered is written twice by the child
+    const std::size_t parentResident = residentBytes("self");
     const pid_t pid = ::fork();
     if (pid < 0) {
         out.failure = std::string("could not be started (") + std::strerror(errno) + ")";
@@ -431,9 +477,11 @@ ChildResult runBounded(const std::function<std::optional<std::string>()>& work,
         runChild(fds[1], work, limits);
     }
     ::close(fds[1]);
-    const bool inTime = readReply(
-        fds[0], out.reply, std::chrono::steady_clock::now() + std::chrono::seconds(limits.seconds));
+    const Wait wait = readReply(
+        fds[0], out.reply, std::chrono::steady_clock::now() + std::chrono::seconds(limits.seconds),
+        pid, parentResident + limits.extraResidentBytes);
     ::close(fds[0]);
+    const bool inTime = wait == Wait::Eof;
     if (!inTime) {
         ::kill(pid, SIGKILL);
     }
@@ -448,7 +496,7 @@ ChildResult runBounded(const std::function<std::optional<std::string>()>& work,
     } else {
         out.failure = out.reply.size() > kMaxReplyBytes
                           ? std::string("replied with more than 64 MiB")
-                          : childFailure(status, !inTime, limits);
+                          : childFailure(status, wait, limits);
         out.reply.clear();
     }
     return out;

@@ -8,10 +8,11 @@
 /// libraries read is complete. So the libraries never run in Waterbed's own process: a forked
 /// child opens the file, lists its variables and converts the small numeric vectors to doubles,
 /// then writes them to a pipe and exits. The child's address space is capped (1 GiB above what it
-/// inherits; not under AddressSanitizer, which reserves terabytes), its CPU time limited, and the
-/// parent waits at most kMatReadSeconds. A crash, an exhausted allocation or a hang ends the child
-/// only: the caller gets an IoError naming the file, the window keeps running and keeps its work.
-/// What the pipe brings back is parsed with every length checked, as untrusted input.
+/// inherits; not under AddressSanitizer, which reserves terabytes), the parent stops it when its
+/// resident memory grows 256 MiB past the parent's (this holds under ASan too) or after
+/// kMatReadSeconds, and its CPU time is limited. A crash, an exhausted allocation or a hang ends
+/// the child only: the caller gets an IoError naming the file, the window keeps running and keeps
+/// its work. What the pipe brings back is parsed with every length checked, as untrusted input.
 
 #include <cstddef>
 #include <functional>
@@ -40,7 +41,10 @@ struct MatEntry {
 /// How a child process is bounded.
 struct ChildLimits {
     int seconds = kMatReadSeconds;               ///< wall clock (and CPU) seconds
-    std::size_t extraAddressBytes = 1ull << 30;  ///< address space above what it inherits
+    std::size_t extraAddressBytes = 1ull << 30;  ///< address space above what it inherits (not
+                                                 ///< under ASan)
+    /// Resident memory above the parent's, watched: a .mat file is at most 64 MiB.
+    std::size_t extraResidentBytes = 256ull << 20;
 };
 
 /// What a bounded child process gave back.

@@ -4,7 +4,7 @@
 # and every input a fuzzer ever found) once, so a fixed finding stays fixed in the normal suite.
 set(WATERBED_FUZZ_TARGETS project_fuzz cli_fuzz tf_text_fuzz frf_fuzz mat_fuzz)
 
-add_executable(project_fuzz project_fuzz.cpp)
+add_executable(project_fuzz project_fuzz.cpp json_mutator.cpp)
 target_include_directories(project_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(project_fuzz PRIVATE waterbed_io)
 
@@ -28,6 +28,7 @@ target_link_libraries(mat_fuzz PRIVATE waterbed_io)
 foreach(t IN LISTS WATERBED_FUZZ_TARGETS)
   if(WATERBED_FUZZ)
     target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+    target_compile_definitions(${t} PRIVATE WATERBED_LIBFUZZER)
   else()
     target_sources(${t} PRIVATE replay_main.cpp)
   endif()

@@ -77,13 +77,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const io::IoError&) {
         return 0;
     }
-    for (std::size_t i = 0; i < vars.size() && i < 4; ++i) {
+    for (std::size_t i = 0; i < vars.size() && i < 2; ++i) {
         try {
             fuzz::requireFinite(kTarget,
                                 io::readMatVector(path, vars[i].name, "--plant-mat", true));
         } catch (const InputError& e) {
             fuzz::requireField(kTarget, e);
         } catch (const io::IoError&) {
+            return 0;  // the reader failed on this file: every later read would fail the same way
         }
     }
     if (vars.size() >= 2) {

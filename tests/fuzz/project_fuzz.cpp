@@ -14,6 +14,7 @@
 #include "core/loop_analysis.h"
 #include "io/errors.h"
 #include "io/project_io.h"
+#include "json_mutator.h"
 
 namespace {
 
@@ -23,6 +24,22 @@ namespace {
 }
 
 }  // namespace
+
+#ifdef WATERBED_LIBFUZZER
+extern "C" std::size_t LLVMFuzzerMutate(std::uint8_t* data, std::size_t size, std::size_t maxSize);
+
+/// Half the mutations structure-aware (json_mutator.h), half libFuzzer's own on the bytes (so
+/// the parser's refusals of broken JSON stay covered, and a non-JSON input still mutates).
+extern "C" std::size_t LLVMFuzzerCustomMutator(std::uint8_t* data, std::size_t size,
+                                               std::size_t maxSize, unsigned int seed) {
+    if ((seed & 1u) == 0) {
+        if (const std::size_t n = waterbed::fuzz::mutateJson(data, size, maxSize, seed >> 1)) {
+            return n;
+        }
+    }
+    return LLVMFuzzerMutate(data, size, maxSize);
+}
+#endif
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace waterbed;

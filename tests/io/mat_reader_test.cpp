@@ -60,12 +60,9 @@ TEST(BoundedChild, AThrowIsAFailure) {
 }
 
 TEST(BoundedChild, AnAllocationBeyondTheCapFailsInTheChild) {
-#ifdef WATERBED_TEST_ASAN
-    GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space, so the child's "
-                    "address-space cap is not set under ASan (io/mat_reader.cpp)";
-#else
     ChildLimits limits;
     limits.extraAddressBytes = 256u << 20;
+    limits.extraResidentBytes = 256u << 20;
     const ChildResult r = runBounded(
         [] {
             std::vector<char> big(std::size_t{2} << 30, 1);  // 2 GiB, touched
@@ -73,8 +70,32 @@ TEST(BoundedChild, AnAllocationBeyondTheCapFailsInTheChild) {
         },
         limits);
     ASSERT_EQ(r.status, Status::Failed);
+#ifdef WATERBED_TEST_ASAN
+    // No address-space cap under ASan: the parent's watch of the child's resident memory stops it.
+    EXPECT_NE(r.failure.find("used more than 256 MiB of memory"), std::string::npos) << r.failure;
+#else
     EXPECT_NE(r.failure.find("out of its memory, 256 MiB"), std::string::npos) << r.failure;
 #endif
+}
+
+TEST(BoundedChild, ResidentMemoryIsWatchedBeyondTheAddressSpaceCap) {
+    ChildLimits limits;
+    limits.extraAddressBytes = std::size_t{4} << 30;
+    limits.extraResidentBytes = 256u << 20;
+    // Touches 64 MiB every 50 ms up to 1 GiB, all inside its address space: only the parent's
+    // watch of its resident memory (every 20 ms) can stop it.
+    const ChildResult r = runBounded(
+        [] {
+            std::vector<std::vector<char>> blocks;
+            for (int i = 0; i < 16; ++i) {
+                blocks.emplace_back(std::size_t{64} << 20, 1);
+                std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            }
+            return std::optional<std::string>("survived");  // 1 GiB, 4x the cap
+        },
+        limits);
+    ASSERT_EQ(r.status, Status::Failed);
+    EXPECT_NE(r.failure.find("used more than 256 MiB of memory"), std::string::npos) << r.failure;
 }
 
 TEST(BoundedChild, AHangIsStoppedAtTheDeadline) {
