@@ -12,6 +12,7 @@
 #include "core/frf.h"
 #include "core/loop_model.h"
 #include "core/plant.h"
+#include "core/requirements.h"
 
 namespace waterbed {
 
@@ -66,6 +67,8 @@ struct Project {
     DesignSpec design;  ///< design.fs is the project's sample rate
     /// A measured frequency response of the plant (core/frf.h), kept inline in the project.
     std::optional<MeasuredFrf> measuredPlant;
+    /// What the design must achieve (core/requirements.h); empty: no requirements.
+    Requirements requirements;
     friend bool operator==(const Project&, const Project&) = default;
 };
 

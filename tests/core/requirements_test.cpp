@@ -1,0 +1,155 @@
+// Requirements (core/requirements.h): validation naming the field, and the evaluator against
+// independent computations (dense sampling, designMetrics, analyzeLoop).
+#include "core/requirements.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "core/decibel.h"
+#include "core/errors.h"
+#include "core/loop_analysis.h"
+#include "core/presets.h"
+#include "core/project.h"
+#include "core/waterbed_metrics.h"
+
+using namespace waterbed;
+
+namespace {
+
+Requirements valid() {
+    Requirements r;
+    r.bands = {{100.0, 30.0, 10.0, RequirementResponse::OneMinusZmQ}};
+    r.maxAmplificationDb = 6.0;
+    r.maxSensitivityDb = 10.0;
+    r.minRobustMargin = 0.5;
+    r.closedLoopStable = true;
+    return r;
+}
+
+struct BadCase {
+    const char* what;
+    std::function<void(Requirements&)> edit;
+    const char* field;
+};
+
+/// Dense independent sampling of |1 - z^-m Q| over [lo, hi] Hz: the largest value in dB.
+double denseMaxDb(const QDesign& q, double loHz, double hiHz) {
+    double worst = -1e300;
+    const int n = 20001;
+    for (int k = 0; k < n; ++k) {
+        const double hz = loHz + (hiHz - loHz) * k / (n - 1);
+        worst = std::max(worst, toDb(std::abs(q.oneMinusZmQ(toRad(hz, q.spec().fs)))));
+    }
+    return worst;
+}
+
+}  // namespace
+
+TEST(Requirements, ValidOnesPass) {
+    EXPECT_NO_THROW(validateRequirements(valid(), 2500.0));
+    EXPECT_NO_THROW(validateRequirements(Requirements{}, 2500.0));
+}
+
+TEST(Requirements, BadValuesNameTheField) {
+    const std::vector<BadCase> cases = {
+        {"hz above Nyquist", [](Requirements& r) { r.bands[0].hz = 1300; },
+         "requirements.bands[0].hz"},
+        {"hz zero", [](Requirements& r) { r.bands[0].hz = 0; }, "requirements.bands[0].hz"},
+        {"negative attenuation", [](Requirements& r) { r.bands[0].attenuationDb = -3; },
+         "requirements.bands[0].attenuationDb"},
+        {"attenuation too deep", [](Requirements& r) { r.bands[0].attenuationDb = 250; },
+         "requirements.bands[0].attenuationDb"},
+        {"NaN attenuation", [](Requirements& r) { r.bands[0].attenuationDb = std::nan(""); },
+         "requirements.bands[0].attenuationDb"},
+        {"zero width", [](Requirements& r) { r.bands[0].widthHz = 0; },
+         "requirements.bands[0].widthHz"},
+        {"width past DC", [](Requirements& r) { r.bands[0].widthHz = 201; },
+         "requirements.bands[0].widthHz"},
+        {"cap too high", [](Requirements& r) { r.maxAmplificationDb = 300; },
+         "requirements.maxAmplificationDb"},
+        {"infinite cap", [](Requirements& r) { r.maxAmplificationDb = INFINITY; },
+         "requirements.maxAmplificationDb"},
+        {"range without hi", [](Requirements& r) { r.amplificationLoHz = 10; },
+         "requirements.amplificationRangeHz"},
+        {"range reversed",
+         [](Requirements& r) {
+             r.amplificationLoHz = 500;
+             r.amplificationHiHz = 400;
+         },
+         "requirements.amplificationRangeHz[1]"},
+        {"sensitivity cap", [](Requirements& r) { r.maxSensitivityDb = -1000; },
+         "requirements.maxSensitivityDb"},
+        {"robust margin 1", [](Requirements& r) { r.minRobustMargin = 1.0; },
+         "requirements.minRobustMargin"},
+        {"robust margin negative", [](Requirements& r) { r.minRobustMargin = -0.1; },
+         "requirements.minRobustMargin"},
+    };
+    for (const BadCase& c : cases) {
+        Requirements r = valid();
+        c.edit(r);
+        try {
+            validateRequirements(r, 2500.0);
+            ADD_FAILURE() << c.what << ": accepted";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.field(), c.field) << c.what;
+            EXPECT_NE(std::string(e.what()).find(c.field), std::string::npos) << c.what;
+        }
+    }
+}
+
+TEST(Requirements, BuildProjectValidatesThem) {
+    Project p = preset("wafer-stage");
+    p.requirements = valid();
+    p.requirements.bands[0].widthHz = -1;
+    try {
+        buildProject(p);
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "requirements.bands[0].widthHz");
+    }
+}
+
+TEST(Requirements, EvaluatorAgreesWithIndependentFigures) {
+    Project p = preset("wafer-stage");
+    const BuiltProject b = buildProject(p);
+    const Requirements req = valid();
+    const RequirementsReport rep = evaluateRequirements(b.loop, req);
+    ASSERT_EQ(rep.results.size(), 5u);
+    // Band: the evaluator's worst value against 20001 samples of the interval.
+    const double dense = denseMaxDb(b.loop.q, 95.0, 105.0);
+    EXPECT_GE(rep.results[0].value, dense - 1e-9);
+    EXPECT_NEAR(rep.results[0].value, dense, 1e-4);
+    EXPECT_NEAR(rep.results[0].marginDb, -30.0 - rep.results[0].value, 1e-12);
+    // Peak amplification: designMetrics' own search.
+    const WaterbedMetrics mt = designMetrics(b.loop.q);
+    EXPECT_NEAR(rep.results[1].value, toDb(mt.peakAmplification.value), 1e-6);
+    const LoopAnalysis a = analyzeLoop(b.loop);
+    EXPECT_NEAR(rep.results[2].value, toDb(a.peakSensitivity.value), 1e-6);
+    EXPECT_NEAR(rep.results[3].value, 1.0 - a.robustMargin.value, 1e-6);
+    EXPECT_EQ(rep.results[4].met, a.stable);
+    EXPECT_NEAR(rep.results[4].value, a.maxPoleRadius, 1e-9);
+    bool all = true;
+    double worst = 1e300;
+    for (const RequirementResult& r : rep.results) {
+        EXPECT_EQ(r.met, r.marginDb >= 0) << r.name;
+        all = all && r.met;
+        worst = std::min(worst, r.marginDb);
+    }
+    EXPECT_EQ(rep.allMet, all);
+    EXPECT_EQ(rep.worstMarginDb, worst);
+}
+
+TEST(Requirements, MarginChangesSignWithTheDemand) {
+    const BuiltProject b = buildProject(preset("wafer-stage"));
+    Requirements r;
+    r.bands = {{100.0, 1.0, 4.0, RequirementResponse::OneMinusZmQ}};
+    const double worst = evaluateRequirements(b.loop, r).results[0].value;
+    r.bands[0].attenuationDb = -worst - 0.01;
+    EXPECT_TRUE(evaluateRequirements(b.loop, r).allMet);
+    r.bands[0].attenuationDb = -worst + 0.01;
+    EXPECT_FALSE(evaluateRequirements(b.loop, r).allMet);
+    EXPECT_NEAR(evaluateRequirements(b.loop, r).worstMarginDb, -0.01, 1e-9);
+}
