@@ -348,6 +348,101 @@ QJsonObject fixedZeroToJson(const FixedZero& z, const std::string& path) {
 }
 
 /// 1-based line and column of a byte offset, for parse-error messages.
+/// The "requirements" section (core/requirements.h); values are checked by
+/// validateRequirements (through buildProject).
+BandRequirement bandRequirementFromJson(const QJsonValue& v, const std::string& path) {
+    ObjectReader r(v, path);
+    BandRequirement b;
+    b.hz = r.number("hz");
+    b.attenuationDb = r.number("attenuationDb");
+    b.widthHz = r.number("widthHz");
+    if (r.has("response")) {
+        const QString w = r.string("response");
+        if (w == QLatin1String("S")) {
+            b.response = RequirementResponse::S;
+        } else if (w != QLatin1String("oneMinusZmQ")) {
+            throw InputError(r.field("response"), r.field("response") + " = \"" + w.toStdString() +
+                                                      "\" is not allowed: expected one of "
+                                                      "\"oneMinusZmQ\", \"S\"");
+        }
+    }
+    r.finish();
+    return b;
+}
+
+Requirements requirementsFromJson(const QJsonValue& v, const std::string& path) {
+    ObjectReader r(v, path);
+    Requirements q;
+    if (r.has("bands")) {
+        const QJsonValue b = r.value("bands");
+        if (!b.isArray()) {
+            typeError(r.field("bands"), "an array of objects", b);
+        }
+        const QJsonArray a = b.toArray();
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            q.bands.push_back(bandRequirementFromJson(a[i], indexed(r.field("bands"), i)));
+        }
+    }
+    q.maxAmplificationDb = r.optionalNumber("maxAmplificationDb");
+    if (r.has("amplificationRangeHz")) {
+        const std::vector<double> range =
+            numberArray(r.value("amplificationRangeHz"), r.field("amplificationRangeHz"));
+        if (range.size() != 2) {
+            throw InputError(r.field("amplificationRangeHz"),
+                             r.field("amplificationRangeHz") + " must be two numbers [loHz, hiHz]");
+        }
+        q.amplificationLoHz = range[0];
+        q.amplificationHiHz = range[1];
+    }
+    q.maxSensitivityDb = r.optionalNumber("maxSensitivityDb");
+    q.minRobustMargin = r.optionalNumber("minRobustMargin");
+    if (r.has("closedLoopStable")) {
+        const QJsonValue s = r.value("closedLoopStable");
+        if (!s.isBool()) {
+            typeError(r.field("closedLoopStable"), "true or false", s);
+        }
+        q.closedLoopStable = s.toBool();
+    }
+    r.finish();
+    return q;
+}
+
+QJsonObject requirementsToJson(const Requirements& q) {
+    const std::string p = "requirements";
+    QJsonObject o;
+    QJsonArray bands;
+    for (std::size_t i = 0; i < q.bands.size(); ++i) {
+        const BandRequirement& b = q.bands[i];
+        const std::string f = indexed(p + ".bands", static_cast<qsizetype>(i));
+        bands.append(
+            QJsonObject{{"hz", num(b.hz, f + ".hz")},
+                        {"attenuationDb", num(b.attenuationDb, f + ".attenuationDb")},
+                        {"widthHz", num(b.widthHz, f + ".widthHz")},
+                        {"response", b.response == RequirementResponse::S ? "S" : "oneMinusZmQ"}});
+    }
+    if (!bands.isEmpty()) {
+        o["bands"] = bands;
+    }
+    if (q.maxAmplificationDb) {
+        o["maxAmplificationDb"] = num(*q.maxAmplificationDb, p + ".maxAmplificationDb");
+    }
+    if (q.amplificationLoHz && q.amplificationHiHz) {
+        o["amplificationRangeHz"] =
+            QJsonArray{num(*q.amplificationLoHz, p + ".amplificationRangeHz[0]"),
+                       num(*q.amplificationHiHz, p + ".amplificationRangeHz[1]")};
+    }
+    if (q.maxSensitivityDb) {
+        o["maxSensitivityDb"] = num(*q.maxSensitivityDb, p + ".maxSensitivityDb");
+    }
+    if (q.minRobustMargin) {
+        o["minRobustMargin"] = num(*q.minRobustMargin, p + ".minRobustMargin");
+    }
+    if (q.closedLoopStable) {
+        o["closedLoopStable"] = true;
+    }
+    return o;
+}
+
 std::pair<int, int> lineColumn(const QByteArray& text, qsizetype offset) {
     int line = 1;
     int column = 1;
@@ -486,6 +581,9 @@ ProjectDocument parseUnchecked(const QByteArray& json, const QString& source) {
     }
     if (r.has("measuredPlant")) {
         p.measuredPlant = frfFromJson(r.value("measuredPlant"), "measuredPlant");
+    }
+    if (r.has("requirements")) {
+        p.requirements = requirementsFromJson(r.value("requirements"), "requirements");
     }
     ProjectDocument d;
     if (r.has("simulation")) {
@@ -780,6 +878,9 @@ QJsonObject projectToJson(const Project& p) {
     o["design"] = designToJson(p.design);
     if (p.measuredPlant) {
         o["measuredPlant"] = frfToJson(*p.measuredPlant, "measuredPlant");
+    }
+    if (!p.requirements.empty()) {
+        o["requirements"] = requirementsToJson(p.requirements);
     }
     return o;
 }

@@ -471,3 +471,60 @@ TEST(ProjectIo, SimulationSectionIsValidatedWithFieldNames) {
 
 }  // namespace
 }  // namespace waterbed::io
+
+namespace waterbed::io {
+namespace {
+
+/// Sets requirements = `r` (parsed from JSON text) in the wafer-stage project.
+std::function<void(QJsonObject&)> setRequirements(const char* json) {
+    return [json](QJsonObject& o) { o["requirements"] = QJsonDocument::fromJson(json).object(); };
+}
+
+}  // namespace
+
+TEST(ProjectIo, RequirementsRoundTripExactly) {  // issue 16
+    Project p = preset("wafer-stage");
+    p.requirements.bands = {{100.0, 30.1, 0.1 + 0.2, RequirementResponse::OneMinusZmQ},
+                            {300.0, 12.0, 8.0, RequirementResponse::S}};
+    p.requirements.maxAmplificationDb = 3.0;
+    p.requirements.amplificationLoHz = 10.0;
+    p.requirements.amplificationHiHz = 1000.0;
+    p.requirements.maxSensitivityDb = 6.0;
+    p.requirements.minRobustMargin = 0.5;
+    p.requirements.closedLoopStable = true;
+    const Project back = parseProject(serializeProject(p));
+    EXPECT_EQ(back, p);
+    // Without requirements nothing is written (older files stay byte for byte).
+    EXPECT_FALSE(projectToJson(preset("wafer-stage")).contains("requirements"));
+}
+
+TEST(ProjectIoBadInput, RequirementsAreValidatedWithFieldNames) {
+    const std::vector<std::pair<const char*, const char*>> cases = {
+        {R"({"bands": [{"hz": 2000, "attenuationDb": 30, "widthHz": 10}]})",
+         "requirements.bands[0].hz"},
+        {R"({"bands": [{"hz": 100, "attenuationDb": -1, "widthHz": 10}]})",
+         "requirements.bands[0].attenuationDb"},
+        {R"({"bands": [{"hz": 100, "attenuationDb": 30, "widthHz": 0}]})",
+         "requirements.bands[0].widthHz"},
+        {R"({"bands": [{"hz": 100, "attenuationDb": 30}]})", "requirements.bands[0].widthHz"},
+        {R"({"bands": [{"hz": 100, "attenuationDb": 30, "widthHz": 5, "response": "T"}]})",
+         "requirements.bands[0].response"},
+        {R"({"bands": [{"hz": 100, "attenuationDb": 30, "widthHz": 5, "wdth": 1}]})",
+         "requirements.bands[0].wdth"},
+        {R"({"bands": {}})", "requirements.bands"},
+        {R"({"maxAmplificationDb": "3"})", "requirements.maxAmplificationDb"},
+        {R"({"maxAmplificationDb": 3, "amplificationRangeHz": [10]})",
+         "requirements.amplificationRangeHz"},
+        {R"({"maxAmplificationDb": 3, "amplificationRangeHz": [500, 100]})",
+         "requirements.amplificationRangeHz[1]"},
+        {R"({"maxSensitivityDb": 900})", "requirements.maxSensitivityDb"},
+        {R"({"minRobustMargin": 1.5})", "requirements.minRobustMargin"},
+        {R"({"closedLoopStable": 1})", "requirements.closedLoopStable"},
+        {R"({"maxPeak": 1})", "requirements.maxPeak"},
+    };
+    for (const auto& [json, field] : cases) {
+        expectRefused(setRequirements(json), field);
+    }
+}
+
+}  // namespace waterbed::io
