@@ -6,7 +6,7 @@
 # references those objects, so they are compiled into the executable itself (from a static
 # library the linker would drop them). The icon is compiled in for the same reason.
 file(GLOB WATERBED_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(waterbed main.cpp command.cpp cli_common.cpp loop_options.cpp ${WATERBED_COMMAND_SOURCES}
+add_executable(waterbed main.cpp command.cpp cli_common.cpp loop_options.cpp requirements_json.cpp ${WATERBED_COMMAND_SOURCES}
                ${CMAKE_SOURCE_DIR}/resources/resources.qrc)
 set_target_properties(waterbed PROPERTIES AUTORCC ON)
 target_include_directories(waterbed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

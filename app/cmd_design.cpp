@@ -7,6 +7,7 @@
 #include "app/cli_common.h"
 #include "app/command.h"
 #include "app/loop_options.h"
+#include "app/requirements_json.h"
 #include "core/decibel.h"
 #include "core/waterbed_metrics.h"
 #include "io/export.h"
@@ -141,6 +142,18 @@ QString designText(const DesignRun& run, const WaterbedMetrics& m) {
     return t;
 }
 
+/// Issue 16: the project's requirements, each met or violated with its margin, when it has any.
+void addRequirements(const DesignRun& run, QJsonObject& json) {
+    if (!run.project || run.project->requirements.empty() || !run.built) {
+        return;
+    }
+    LoopModel loop = run.built->loop;
+    loop.q = run.design;
+    const RequirementsReport r = evaluateRequirements(loop, run.project->requirements);
+    json["requirements"] = requirementsJson(r);
+    json["requirementsMet"] = r.allMet;
+}
+
 int runDesignCommand(const QStringList& args) {
     CommandLine cl(QStringLiteral("design"),
                    QStringLiteral("Designs the Q filter and prints its coefficients and figures. "
@@ -158,7 +171,8 @@ int runDesignCommand(const QStringList& args) {
         const WaterbedMetrics m = designMetrics(run.design);
         // The JSON form names every field that is not finite; build it for the summary too, so
         // the guard is the same for both outputs.
-        const QJsonObject json = designJson(run, m);
+        QJsonObject json = designJson(run, m);
+        addRequirements(run, json);
         const QByteArray out =
             cl.isSet(QStringLiteral("json")) ? jsonBytes(json) : designText(run, m).toUtf8();
         saveProjectIfAsked(cl, run);
