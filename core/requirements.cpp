@@ -13,8 +13,10 @@ namespace waterbed {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-/// Points of the uniform grid over one band requirement's interval (before golden refinement).
-constexpr int kBandPoints = 129;
+/// Points of the uniform grid over one band requirement's interval (before golden refinement):
+/// the largest value of a notched response over an interval is at its ends or on a broad bump
+/// between notches.
+constexpr int kBandPoints = 33;
 
 std::string bandField(std::size_t i) {
     return "requirements.bands[" + std::to_string(i) + "]";

@@ -18,6 +18,8 @@ const double kULo = std::log(1e-4), kUHi = std::log(0.9);
 constexpr int kAlphaScan = 16;
 constexpr int kBisections = 14;
 constexpr int kGoldenSteps = 12;
+/// The local alpha solves of the secondary search: coarser, the winner is polished at the end.
+constexpr int kLocalSteps = 7;
 /// The secondary parameters s in [0, 1] map to beta = alpha + (0.05 + 0.95 s)(1 - alpha),
 /// g = 0.05 + 0.95 s, eta = 0.05 + 0.95 s.
 constexpr double kSecondaryFloor = 0.05;
@@ -26,9 +28,18 @@ struct Interval {
     double lo, hi, a;  // rad, rad, nepers
 };
 
+/// A point of the search: the family (method, eta on/off) and the parameters.
+struct Point {
+    Method method = Method::Direct;
+    bool etaOn = false;
+    double u = 0;  // ln(1 - alpha)
+    double sBeta = 1, sG = 1, sEta = 1;
+};
+
 /// One evaluated design.
 struct Candidate {
     bool valid = false;
+    Point point;
     DesignSpec spec;
     RequirementsReport report;
     Peak peak;
@@ -48,14 +59,6 @@ struct Candidate {
     }
 };
 
-/// A point of the search: the family (method, eta on/off) and the parameters.
-struct Point {
-    Method method = Method::Direct;
-    bool etaOn = false;
-    double u = 0;  // ln(1 - alpha)
-    double sBeta = 1, sG = 1, sEta = 1;
-};
-
 class Search {
 public:
     Search(const LoopModel& loop, const Requirements& req, const TuneFree& free)
@@ -63,6 +66,7 @@ public:
 
     Candidate evaluate(const Point& p) {
         Candidate c;
+        c.point = p;
         c.spec = specOf(p);
         ++m_evaluations;
         try {
@@ -84,7 +88,7 @@ public:
     /// The best alpha for the other parameters of `p`: a scan of `n` points of u over
     /// [uLo, uHi], then bisection on the feasibility boundary next to the best point, or a
     /// golden-section search around it.
-    Point solveAlpha(Point p, double uLo, double uHi, int n) {
+    Point solveAlpha(Point p, double uLo, double uHi, int n, int steps = kBisections) {
         std::vector<Candidate> c;
         std::vector<double> us;
         for (int k = 0; k < n; ++k) {
@@ -104,12 +108,12 @@ public:
         bool bisected = false;
         for (const std::size_t nb : {best + 1, best - 1}) {
             if (nb < c.size() && c[best].report.allMet && !c[nb].report.allMet) {
-                p.u = bisectBoundary(p, us[best], us[nb]);
+                p.u = bisectBoundary(p, us[best], us[nb], steps);
                 bisected = true;
             }
         }
         if (!bisected && uR > uL) {
-            p.u = golden(p, uL, uR);
+            p.u = golden(p, uL, uR, std::min(steps, kGoldenSteps));
         }
         return p;
     }
@@ -143,22 +147,22 @@ private:
     }
 
     /// Feasible at uIn, infeasible at uOut: the feasible point next to the boundary.
-    double bisectBoundary(Point p, double uIn, double uOut) {
-        for (int i = 0; i < kBisections; ++i) {
+    double bisectBoundary(Point p, double uIn, double uOut, int steps) {
+        for (int i = 0; i < steps; ++i) {
             p.u = 0.5 * (uIn + uOut);
             (evaluate(p).report.allMet ? uIn : uOut) = p.u;
         }
         return uIn;
     }
 
-    double golden(Point p, double a, double b) {
+    double golden(Point p, double a, double b, int steps) {
         const double r = (std::sqrt(5.0) - 1) / 2;
         double x1 = b - r * (b - a), x2 = a + r * (b - a);
         p.u = x1;
         Candidate f1 = evaluate(p);
         p.u = x2;
         Candidate f2 = evaluate(p);
-        for (int i = 0; i < kGoldenSteps; ++i) {
+        for (int i = 0; i < steps; ++i) {
             if (f1.betterThan(f2)) {
                 b = x2;
                 x2 = x1;
@@ -209,8 +213,8 @@ void refineSecondary(Search& search, Point p) {
                 if (q.*c == p.*c) {
                     continue;
                 }
-                q = search.solveAlpha(q, std::max(kULo, p.u - 2 * du), std::min(kUHi, p.u + 2 * du),
-                                      5);
+                q = search.solveAlpha(q, std::max(kULo, p.u - du), std::min(kUHi, p.u + du), 3,
+                                      kLocalSteps);
                 const Candidate cq = search.evaluate(q);
                 if (cq.betterThan(here)) {
                     p = q;
@@ -312,6 +316,12 @@ TuneResult tune(const LoopModel& loop, const Requirements& req, const TuneFree& 
             const Point p = search.solveAlpha(start(m, etaOn), kULo, kUHi, kAlphaScan);
             refineSecondary(search, p);
         }
+    }
+    // Polish the winner's alpha at full resolution (the local solves were coarse).
+    if (f.beta || f.g || f.eta) {
+        const Point p = search.best().point;
+        const double du = (kUHi - kULo) / (kAlphaScan - 1);
+        search.solveAlpha(p, std::max(kULo, p.u - du / 4), std::min(kUHi, p.u + du / 4), 3);
     }
     const Candidate best = search.best();
     TuneResult r;

@@ -153,3 +153,33 @@ TEST(Requirements, MarginChangesSignWithTheDemand) {
     EXPECT_FALSE(evaluateRequirements(b.loop, r).allMet);
     EXPECT_NEAR(evaluateRequirements(b.loop, r).worstMarginDb, -0.01, 1e-9);
 }
+
+TEST(Requirements, PeakSearchAgreesWithDesignMetrics) {
+    // The tuner's objective uses a coarser grid than designMetrics (1000 log points, not 4000;
+    // 400 missed a peak of o-sec2.3-multi at 10 bands, alpha 0.999, by 0.045 dB):
+    // the two peaks agree on designs across bands, alpha, method, eta and detuning.
+    int checked = 0;
+    for (const char* name :
+         {"wafer-stage", "o-fig5-five-band", "y-fig2-dc-zero", "y-sec4.1-eta", "o-sec2.3-multi"}) {
+        for (const double alpha : {0.5, 0.8, 0.9, 0.97, 0.99, 0.999}) {
+            for (const int bands : {0, 10}) {
+                DesignSpec s = preset(name).design;
+                s.alpha = alpha;
+                s.beta = 1.0;
+                if (bands > 0) {
+                    s.bandsHz.clear();
+                    s.fixedZeros.clear();
+                    for (int i = 0; i < bands; ++i) {
+                        s.bandsHz.push_back(s.fs * (0.01 + 0.038 * i));
+                    }
+                }
+                const QDesign q = QDesign::design(s);
+                const double ours = toDb(peakOneMinusZmQ(q).value);
+                const double theirs = toDb(designMetrics(q).peakAmplification.value);
+                EXPECT_NEAR(ours, theirs, 1e-6) << name << " alpha " << alpha << " " << bands;
+                ++checked;
+            }
+        }
+    }
+    EXPECT_EQ(checked, 60);
+}
