@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -13,6 +14,7 @@
 #include "core/loop_analysis.h"
 #include "core/presets.h"
 #include "core/project.h"
+#include "core/responses.h"
 #include "core/waterbed_metrics.h"
 
 using namespace waterbed;
@@ -182,4 +184,22 @@ TEST(Requirements, PeakSearchAgreesWithDesignMetrics) {
         }
     }
     EXPECT_EQ(checked, 60);
+}
+
+TEST(Requirements, BandOnSAgreesWithTheResponses) {
+    // |S| with the DOB over the interval, from computeResponses (core/responses.cpp) on 2001
+    // points: the evaluator's worst value is at least the sampled one and close to it.
+    const BuiltProject b = buildProject(preset("wafer-stage"));
+    Requirements r;
+    r.bands = {{100.0, 10.0, 30.0, RequirementResponse::S}};
+    const RequirementsReport rep = evaluateRequirements(b.loop, r);
+    std::vector<double> hz;
+    for (int k = 0; k <= 2000; ++k) {
+        hz.push_back(85.0 + 30.0 * k / 2000);
+    }
+    const Responses resp = computeResponses(b.loop, hz);
+    const double sampled = *std::max_element(resp.sDb.begin(), resp.sDb.end());
+    EXPECT_GE(rep.results[0].value, sampled - 1e-9);
+    EXPECT_NEAR(rep.results[0].value, sampled, 1e-3);
+    EXPECT_EQ(rep.results[0].met, rep.results[0].value <= -10.0);
 }

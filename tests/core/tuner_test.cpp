@@ -9,6 +9,7 @@
 
 #include "core/decibel.h"
 #include "core/errors.h"
+#include "core/loop_analysis.h"
 #include "core/presets.h"
 #include "core/project.h"
 #include "core/waterbed_metrics.h"
@@ -208,4 +209,23 @@ TEST(Tuner, CertificateNeedsMAtLeastOne) {
 TEST(Tuner, InvalidRequirementsAreRefused) {
     const BuiltProject b = buildProject(preset("wafer-stage"));
     EXPECT_THROW(tune(b.loop, bandSpec(100.0, 30.0, -1.0), {}), InputError);
+}
+
+TEST(Tuner, LoopRequirementsHoldWhenRecomputed) {
+    // Sensitivity cap, robust margin and stability: the tuned design, analysed by analyzeLoop
+    // (core/loop_analysis.cpp, its own grid and root finding), meets them.
+    const BuiltProject b = buildProject(preset("wafer-stage"));
+    Requirements req = bandSpec(100.0, 15.0, 3.0);
+    req.maxSensitivityDb = 9.0;
+    req.minRobustMargin = 0.2;
+    req.closedLoopStable = true;
+    const TuneResult t = tune(b.loop, req, {true, true, false, false});
+    ASSERT_TRUE(t.feasible);
+    LoopModel l = b.loop;
+    l.q = QDesign::design(t.spec);
+    const LoopAnalysis a = analyzeLoop(l);
+    EXPECT_TRUE(a.stable);
+    EXPECT_LE(toDb(a.peakSensitivity.value), 9.0 + 1e-6);
+    EXPECT_LE(a.robustMargin.value, 0.8 + 1e-9);
+    expectMeets(b, req, t);
 }
