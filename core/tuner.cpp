@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "core/decibel.h"
 #include "core/errors.h"
@@ -62,8 +63,15 @@ struct Candidate {
 class Search {
 public:
     Search(const LoopModel& loop, const Requirements& req, const TuneFree& free)
-        : m_loop(loop), m_req(req), m_free(free) {}
+        : m_loop(loop), m_req(req), m_free(free) {
+        m_bandsOnly.bands = req.bands;
+        m_globalOnly = req;
+        m_globalOnly.bands.clear();
+    }
 
+    /// Designs and evaluates `p`. The band requirements come first; once a feasible design is
+    /// known, a design failing one of them cannot win, and is ranked by the bands alone (the
+    /// peak and the loop figures, most of the cost, are skipped).
     Candidate evaluate(const Point& p) {
         Candidate c;
         c.point = p;
@@ -72,9 +80,13 @@ public:
         try {
             LoopModel l{m_loop.fs, m_loop.plant, m_loop.controller, m_loop.zmPhatInv,
                         QDesign::design(c.spec)};
-            c.peak = peakOneMinusZmQ(l.q);
-            c.peakDb = toDb(c.peak.value);
-            c.report = evaluateRequirements(l, m_req);
+            c.report = evaluateRequirements(l, m_bandsOnly);
+            const bool cannotWin =
+                !c.report.allMet && m_haveBest && m_best.valid && m_best.report.allMet;
+            if (!cannotWin) {
+                appendReport(c.report, evaluateRequirements(l, m_globalOnly));
+                objective(l.q, c);
+            }
             c.valid = std::isfinite(c.peakDb) && std::isfinite(c.report.worstMarginDb);
         } catch (const InputError&) {
             c.valid = false;
@@ -182,8 +194,33 @@ private:
         return f1.betterThan(f2) ? x1 : x2;
     }
 
+    /// The peak of |1 - z^-m Q| over [0, fs/2]: the cap's figure when it has no range.
+    void objective(const QDesign& q, Candidate& c) const {
+        if (m_req.maxAmplificationDb && !m_req.amplificationLoHz) {
+            for (const RequirementResult& r : c.report.results) {
+                if (r.name == "maxAmplification") {
+                    c.peakDb = r.value;
+                    c.peak = {std::pow(10.0, r.value / 20), r.atHz};
+                    return;
+                }
+            }
+        }
+        c.peak = peakOneMinusZmQ(q);
+        c.peakDb = toDb(c.peak.value);
+    }
+
+    static void appendReport(RequirementsReport& to, const RequirementsReport& more) {
+        for (const RequirementResult& r : more.results) {
+            to.worstMarginDb =
+                to.results.empty() ? r.marginDb : std::min(to.worstMarginDb, r.marginDb);
+            to.allMet = to.allMet && r.met;
+            to.results.push_back(r);
+        }
+    }
+
     const LoopModel& m_loop;
     const Requirements& m_req;
+    Requirements m_bandsOnly, m_globalOnly;
     TuneFree m_free;
     Candidate m_best;
     bool m_haveBest = false;
@@ -283,6 +320,40 @@ TuneCertificate bodeCertificate(const Requirements& req, const DesignSpec& spec)
     return cert;
 }
 
+namespace {
+
+/// The project's values as the starting point of a family (eta at 0.5 when it was off).
+Point startPoint(const DesignSpec& base, Method m, bool etaOn) {
+    Point p;
+    p.method = m;
+    p.etaOn = etaOn;
+    auto unlift = [](double v) {
+        return std::clamp((v - kSecondaryFloor) / (1 - kSecondaryFloor), 0.0, 1.0);
+    };
+    p.sBeta = unlift((base.beta - base.alpha) / (1 - base.alpha));
+    p.sG = unlift(base.g);
+    p.sEta = unlift(base.eta.value_or(0.5));
+    return p;
+}
+
+/// The search of every family in a fixed order, sharing one Search (a family then skips the
+/// expensive figures of designs that cannot beat an earlier family's best), and the winner's
+/// alpha polished at full resolution (the local solves were coarse).
+Candidate searchFamilies(Search& search, const std::vector<Point>& starts) {
+    for (const Point& start : starts) {
+        refineSecondary(search, search.solveAlpha(start, kULo, kUHi, kAlphaScan));
+    }
+    const TuneFree& f = search.free();
+    if (f.beta || f.g || f.eta) {
+        const Point p = search.best().point;
+        const double du = (kUHi - kULo) / (kAlphaScan - 1);
+        search.solveAlpha(p, std::max(kULo, p.u - du / 4), std::min(kUHi, p.u + du / 4), 3);
+    }
+    return search.best();
+}
+
+}  // namespace
+
 TuneResult tune(const LoopModel& loop, const Requirements& req, const TuneFree& free) {
     const DesignSpec& base = loop.q.spec();
     validateRequirements(req, base.fs);
@@ -297,41 +368,22 @@ TuneResult tune(const LoopModel& loop, const Requirements& req, const TuneFree& 
     if (f.eta) {
         etas = {false, true};
     }
-    Search search(loop, req, f);
-    auto start = [&](Method m, bool etaOn) {
-        Point p;
-        p.method = m;
-        p.etaOn = etaOn;
-        // The secondary parameters start at the project's values (eta at 0.5 when it was off).
-        p.sBeta = std::clamp(
-            ((base.beta - base.alpha) / (1 - base.alpha) - kSecondaryFloor) / (1 - kSecondaryFloor),
-            0.0, 1.0);
-        p.sG = std::clamp((base.g - kSecondaryFloor) / (1 - kSecondaryFloor), 0.0, 1.0);
-        p.sEta = std::clamp((base.eta.value_or(0.5) - kSecondaryFloor) / (1 - kSecondaryFloor), 0.0,
-                            1.0);
-        return p;
-    };
+    std::vector<Point> starts;
     for (const Method m : methods) {
         for (const bool etaOn : etas) {
-            const Point p = search.solveAlpha(start(m, etaOn), kULo, kUHi, kAlphaScan);
-            refineSecondary(search, p);
+            starts.push_back(startPoint(base, m, etaOn));
         }
     }
-    // Polish the winner's alpha at full resolution (the local solves were coarse).
-    if (f.beta || f.g || f.eta) {
-        const Point p = search.best().point;
-        const double du = (kUHi - kULo) / (kAlphaScan - 1);
-        search.solveAlpha(p, std::max(kULo, p.u - du / 4), std::min(kUHi, p.u + du / 4), 3);
-    }
-    const Candidate best = search.best();
+    Search search(loop, req, f);
+    const Candidate best = searchFamilies(search, starts);
     TuneResult r;
+    r.evaluations = search.evaluations();
     r.feasible = best.valid && best.report.allMet;
     r.spec = best.valid ? best.spec : base;
     r.peakAmplificationDb = best.peakDb;
     r.peakAmplificationHz = best.peak.hz;
     r.report = best.report;
     r.certificate = bodeCertificate(req, base);
-    r.evaluations = search.evaluations();
     return r;
 }
 
