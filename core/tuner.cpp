@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <tuple>
 #include <vector>
 
 #include "core/decibel.h"
@@ -73,6 +75,18 @@ public:
     /// known, a design failing one of them cannot win, and is ranked by the bands alone (the
     /// peak and the loop figures, most of the cost, are skipped).
     Candidate evaluate(const Point& p) {
+        // The searches come back to points they have seen (the start of a coordinate step, the
+        // alpha a local solve returns): each design is evaluated once.
+        const Key key{static_cast<int>(p.method), p.etaOn, p.u, p.sBeta, p.sG, p.sEta};
+        if (const auto it = m_seen.find(key); it != m_seen.end()) {
+            return it->second;
+        }
+        Candidate c = evaluateNew(p);
+        m_seen.emplace(key, c);
+        return c;
+    }
+
+    Candidate evaluateNew(const Point& p) {
         Candidate c;
         c.point = p;
         c.spec = specOf(p);
@@ -221,6 +235,8 @@ private:
     const LoopModel& m_loop;
     const Requirements& m_req;
     Requirements m_bandsOnly, m_globalOnly;
+    using Key = std::tuple<int, bool, double, double, double, double>;
+    std::map<Key, Candidate> m_seen;
     TuneFree m_free;
     Candidate m_best;
     bool m_haveBest = false;
