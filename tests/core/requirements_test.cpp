@@ -203,3 +203,21 @@ TEST(Requirements, BandOnSAgreesWithTheResponses) {
     EXPECT_NEAR(rep.results[0].value, sampled, 1e-3);
     EXPECT_EQ(rep.results[0].met, rep.results[0].value <= -10.0);
 }
+
+TEST(Requirements, AmplificationCapOverARange) {
+    // The cap over [300, 1000] Hz against 20001 samples of that range; the global peak of the
+    // wafer stage is at 0 Hz, outside it.
+    const BuiltProject b = buildProject(preset("wafer-stage"));
+    Requirements r;
+    r.maxAmplificationDb = 0.1;
+    r.amplificationLoHz = 300.0;
+    r.amplificationHiHz = 1000.0;
+    const RequirementsReport rep = evaluateRequirements(b.loop, r);
+    ASSERT_EQ(rep.results.size(), 1u);
+    const double dense = denseMaxDb(b.loop.q, 300.0, 1000.0);
+    EXPECT_GE(rep.results[0].value, dense - 1e-9);
+    EXPECT_NEAR(rep.results[0].value, dense, 1e-6);
+    EXPECT_GE(rep.results[0].atHz, 300.0);
+    EXPECT_LE(rep.results[0].atHz, 1000.0);
+    EXPECT_LT(rep.results[0].value, toDb(peakOneMinusZmQ(b.loop.q).value));
+}
