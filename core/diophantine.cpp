@@ -11,15 +11,91 @@ namespace waterbed {
 
 namespace {
 
-/// Truncated power series (m terms) of num/den for polynomials with den[0] = 1.
-std::vector<double> seriesDivide(const Polynomial& num, const Polynomial& den, int m) {
-    std::vector<double> c(static_cast<std::size_t>(m), 0.0);
-    for (int k = 0; k < m; ++k) {
-        double v = num[static_cast<std::size_t>(k)];
-        for (int j = 1; j <= k; ++j) {
-            v -= den[static_cast<std::size_t>(j)] * c[static_cast<std::size_t>(k - j)];
+/// Double-double numbers (hi + lo, |lo| <= ulp(hi)/2; Dekker / Knuth error-free transformations):
+/// the structured solve runs in about 32 digits, so the expanded band polynomials (whose
+/// coefficients reach 1e13 at 24 bands) cost no digits in K and B'_Q.
+struct Dd {
+    double hi = 0.0, lo = 0.0;
+};
+
+Dd twoSum(double a, double b) {
+    const double s = a + b;
+    const double bb = s - a;
+    return {s, (a - (s - bb)) + (b - bb)};
+}
+
+Dd twoProd(double a, double b) {
+    const double p = a * b;
+    return {p, std::fma(a, b, -p)};
+}
+
+Dd operator+(Dd a, Dd b) {
+    const Dd s = twoSum(a.hi, b.hi);
+    const Dd r = twoSum(s.hi, s.lo + a.lo + b.lo);
+    return r;
+}
+
+Dd operator-(Dd a) {
+    return {-a.hi, -a.lo};
+}
+
+Dd operator-(Dd a, Dd b) {
+    return a + (-b);
+}
+
+Dd operator*(Dd a, Dd b) {
+    const Dd p = twoProd(a.hi, b.hi);
+    return twoSum(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+using DdPoly = std::vector<Dd>;
+
+DdPoly ddMul(const DdPoly& a, const DdPoly& b) {
+    if (a.empty() || b.empty()) {
+        return {};
+    }
+    DdPoly c(a.size() + b.size() - 1);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        for (std::size_t j = 0; j < b.size(); ++j) {
+            c[i + j] = c[i + j] + a[i] * b[j];
         }
-        c[static_cast<std::size_t>(k)] = v / den[0];
+    }
+    return c;
+}
+
+DdPoly ddAxpy(Dd s, const DdPoly& a, const DdPoly& b) {  // s a + b
+    DdPoly c(std::max(a.size(), b.size()));
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        c[i] = (i < a.size() ? s * a[i] : Dd{}) + (i < b.size() ? b[i] : Dd{});
+    }
+    return c;
+}
+
+DdPoly toDd(const Polynomial& p) {
+    DdPoly r;
+    for (double v : p.coeffs()) {
+        r.push_back({v, 0.0});
+    }
+    return r;
+}
+
+Polynomial toDouble(const DdPoly& p) {
+    std::vector<double> c;
+    for (const Dd& v : p) {
+        c.push_back(v.hi + v.lo);
+    }
+    return Polynomial(std::move(c));
+}
+
+/// Truncated power series (m terms) of num/den for polynomials with den[0] = 1.
+DdPoly seriesDivide(const DdPoly& num, const DdPoly& den, int m) {
+    DdPoly c(static_cast<std::size_t>(m));
+    for (std::size_t k = 0; k < c.size(); ++k) {
+        Dd v = k < num.size() ? num[k] : Dd{};
+        for (std::size_t j = 1; j <= k && j < den.size(); ++j) {
+            v = v - den[j] * c[k - j];
+        }
+        c[k] = v;
     }
     return c;
 }
@@ -48,20 +124,79 @@ Polynomial interpolateAtRoots(const std::vector<cplx>& xr, int t,
 
 /// Exact forward deconvolution rest / b0 (b0[0] = 1): the quotient's rest.size() - deg b0
 /// coefficients. The remainder is zero by construction of K (B0 divides A_alpha - K A_beta).
-Polynomial deconvolve(const Polynomial& rest, const Polynomial& b0) {
-    const int nb0 = b0.degree();
-    const int nq = static_cast<int>(rest.size()) - nb0;
-    std::vector<double> bq(static_cast<std::size_t>(std::max(nq, 0)), 0.0);
-    std::vector<double> work = rest.coeffs();
-    for (int i = 0; i < nq; ++i) {
-        const double c = work[static_cast<std::size_t>(i)];
-        bq[static_cast<std::size_t>(i)] = c;
-        for (int j = 0; j <= nb0; ++j) {
-            work[static_cast<std::size_t>(i) + static_cast<std::size_t>(j)] -=
-                c * b0[static_cast<std::size_t>(j)];
+DdPoly deconvolve(const DdPoly& rest, const DdPoly& b0) {
+    const std::size_t nb0 = b0.size() - 1;
+    const std::size_t nq = rest.size() > nb0 ? rest.size() - nb0 : 0;
+    DdPoly bq(nq);
+    DdPoly work = rest;
+    for (std::size_t i = 0; i < nq; ++i) {
+        const Dd c = work[i];
+        bq[i] = c;
+        for (std::size_t j = 1; j <= nb0; ++j) {
+            work[i + j] = work[i + j] - c * b0[j];
         }
     }
-    return Polynomial(bq);
+    return bq;
+}
+
+/// The band polynomials in double-double: A_alpha, A_beta and D~ = (A_alpha - A_beta)/(alpha -
+/// beta), by the recursion D_k = f_alpha,k D_(k-1) + d_k A_beta,(k-1) (the telescoped product of
+/// bandDifference, O(n^2) instead of O(n^3)), f_r,k = 1 - 2 r c_k z^-1 + r^2 z^-2 and
+/// d_k = -2 c_k z^-1 + (alpha + beta) z^-2 with 2 r c_k and r^2 formed exactly.
+struct DdBands {
+    DdPoly aAlpha{Dd{1.0, 0.0}}, aBeta{Dd{1.0, 0.0}}, dTilde{Dd{}};
+};
+
+DdBands ddBands(const std::vector<double>& cosW, double alpha, double beta) {
+    DdBands b;
+    const Dd apb = twoSum(alpha, beta);
+    const Dd a2 = twoProd(alpha, alpha), b2 = twoProd(beta, beta);
+    for (double c : cosW) {
+        const Dd ac = twoProd(alpha, c), bc = twoProd(beta, c);
+        const DdPoly fa{Dd{1.0, 0.0}, Dd{-2.0 * ac.hi, -2.0 * ac.lo}, a2};
+        const DdPoly fb{Dd{1.0, 0.0}, Dd{-2.0 * bc.hi, -2.0 * bc.lo}, b2};
+        const DdPoly d{Dd{}, Dd{-2.0 * c, 0.0}, apb};
+        DdPoly next = ddMul(fa, b.dTilde);
+        const DdPoly dv = ddMul(d, b.aBeta);
+        next.resize(std::max(next.size(), dv.size()));
+        for (std::size_t i = 0; i < dv.size(); ++i) {
+            next[i] = next[i] + dv[i];
+        }
+        b.dTilde = std::move(next);
+        b.aAlpha = ddMul(fa, b.aAlpha);
+        b.aBeta = ddMul(fb, b.aBeta);
+    }
+    return b;
+}
+
+/// p with its first s coefficients dropped.
+DdPoly ddDrop(const DdPoly& p, std::size_t s) {
+    return s >= p.size() ? DdPoly{} : DdPoly(p.begin() + static_cast<long>(s), p.end());
+}
+
+/// max_i |p_i| of a double-double polynomial, rounded.
+double ddMaxAbs(const DdPoly& p) {
+    double mx = 0.0;
+    for (const Dd& v : p) {
+        mx = std::max(mx, std::abs(v.hi + v.lo));
+    }
+    return mx;
+}
+
+/// max |coefficient of K A_beta + z^-m B0 B'_Q - A_alpha| / max |coefficient of A_alpha| for the
+/// double coefficients K, B'_Q, in double-double: the true residual of what the design uses.
+double ddResidual(const DdBands& b, const Polynomial& k, const Polynomial& b0, int m,
+                  const Polynomial& bq) {
+    DdPoly lhs = ddMul(toDd(k), b.aBeta);
+    const DdPoly t = ddMul(toDd(b0), toDd(bq));
+    lhs.resize(std::max({lhs.size(), t.size() + static_cast<std::size_t>(m), b.aAlpha.size()}));
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        lhs[i + static_cast<std::size_t>(m)] = lhs[i + static_cast<std::size_t>(m)] + t[i];
+    }
+    for (std::size_t i = 0; i < b.aAlpha.size(); ++i) {
+        lhs[i] = lhs[i] - b.aAlpha[i];
+    }
+    return ddMaxAbs(lhs) / ddMaxAbs(b.aAlpha);
 }
 
 }  // namespace
@@ -78,41 +213,46 @@ BandDiophantine BandDiophantine::solve(BandEquation eq) {
     s.m_aBeta = FactoredPoly::bandPoly(e.bandsRad, e.beta);
     const FactoredPoly& aA = s.m_aAlpha;
     const FactoredPoly& aB = s.m_aBeta;
-    const Polynomial aAlphaX = aA.expand();
-    const Polynomial aBetaX = aB.expand();
-    const double ab = e.alpha - e.beta;
-    const Polynomial dT = bandDifference(s.m_cosW, e.alpha, e.beta);
+    const DdBands bands = ddBands(s.m_cosW, e.alpha, e.beta);
+    const Dd ab = twoSum(e.alpha, -e.beta);
     const std::vector<cplx>& xr = e.b0XRoots;
     const int t = std::max(m, 1);
-    Polynomial rest;  // (A_alpha - K A_beta) / z^-m, up to the factor scale
+    DdPoly rest;  // (A_alpha - K A_beta) / z^-m, up to the factor scale
     if (m == 0) {
-        Polynomial k{e.k0};
+        Polynomial k1;
         if (!xr.empty()) {
-            k = k +
+            k1 =
                 interpolateAtRoots(xr, t, [&](cplx x) { return aA.evalX(x) / aB.evalX(x) - e.k0; });
         }
-        s.m_k = k;
-        rest = (1.0 - e.k0) * aAlphaX + (e.k0 * ab) * dT - (k - Polynomial{e.k0}) * aBetaX;
+        s.m_k = Polynomial{e.k0} + k1;
+        const DdPoly k1b = ddMul(toDd(k1), bands.aBeta);
+        rest = ddAxpy(twoSum(1.0, -e.k0), bands.aAlpha,
+                      ddAxpy(Dd{e.k0, 0.0} * ab, bands.dTilde, ddAxpy(Dd{-1.0, 0.0}, k1b, {})));
         s.m_scale = 1.0;
     } else {
-        Polynomial kT(seriesDivide(dT, aBetaX, m));
+        DdPoly kT = seriesDivide(bands.dTilde, bands.aBeta, m);
         if (!xr.empty()) {
-            kT = kT + interpolateAtRoots(xr, t, [&](cplx x) {
-                     return bandDifferenceX(s.m_cosW, e.alpha, e.beta, x) / aB.evalX(x) -
-                            kT.evalX(x);
-                 });
+            const Polynomial kT0 = toDouble(kT);
+            const Polynomial k1 = interpolateAtRoots(xr, t, [&](cplx x) {
+                return bandDifferenceX(s.m_cosW, e.alpha, e.beta, x) / aB.evalX(x) - kT0.evalX(x);
+            });
+            kT = ddAxpy(Dd{1.0, 0.0}, toDd(k1), kT);
         }
-        s.m_k = Polynomial{1.0} + ab * kT;
-        s.m_kTilde = kT;
-        rest = dropLeading(dT - kT * aBetaX, m);
-        s.m_scale = ab;
+        const DdPoly kA = ddAxpy(ab, kT, {Dd{1.0, 0.0}});
+        s.m_k = toDouble(kA);
+        s.m_kTilde = toDouble(kT);
+        rest = ddDrop(ddAxpy(Dd{-1.0, 0.0}, ddMul(kT, bands.aBeta), bands.dTilde),
+                      static_cast<std::size_t>(m));
+        s.m_scale = ab.hi + ab.lo;
     }
     // B'_Q = rest / B0 (forward deconvolution; B0[0] = 1 and B0's zeros lie in the closed disk).
     const Polynomial b0 = e.b0.expand();
-    s.m_bqScaled = deconvolve(rest, b0).trim(1e-15);
-    s.m_bqPrime = s.m_scale * s.m_bqScaled;
-    const Polynomial lhs = s.m_k * aBetaX + Polynomial::delay(m) * b0 * s.m_bqPrime - aAlphaX;
-    s.m_residual = lhs.maxAbsCoeff() / aAlphaX.maxAbsCoeff();
+    const DdPoly bqT = deconvolve(rest, toDd(b0));
+    s.m_bqScaled = toDouble(bqT).trim(1e-15);
+    DdPoly bq = m == 0 ? bqT : ddAxpy(ab, bqT, {});
+    bq.resize(s.m_bqScaled.size());
+    s.m_bqPrime = toDouble(bq);
+    s.m_residual = ddResidual(bands, s.m_k, b0, m, s.m_bqPrime);
     return s;
 }
 

@@ -45,6 +45,11 @@ struct BandEquation {
 ///    A_beta (m = 0).
 ///
 /// deg K = m + n_B0 - 1 (or n_B0 - 1 for m = 0), deg B'_Q = 2n - 1.
+///
+/// Steps 1 and 3 run in double-double arithmetic (about 32 digits) on A_alpha, A_beta and D~
+/// built factor by factor (DdBands): the expanded A_beta of 24 bands has coefficients up to 1e13,
+/// and the series and the remainder cancel that much, so in double K lost up to 6 digits at
+/// m = 20 (issue 16). The results are rounded to double once.
 class BandDiophantine {
 public:
     /// @pre `eq` as documented in BandEquation (validate(const DesignSpec&) checks it for a
@@ -54,15 +59,16 @@ public:
     const BandEquation& equation() const { return m_eq; }
     /// K(z^-1).
     const Polynomial& k() const { return m_k; }
-    /// B'_Q(z^-1) = scale() * bqScaled().
+    /// B'_Q(z^-1) = scale() * bqScaled() (each rounded once from the double-double solution).
     const Polynomial& bqPrime() const { return m_bqPrime; }
     /// B'_Q / scale(), trailing coefficients below 1e-15 relative trimmed. Its roots are computed
     /// from this form (the exact scale stays out of the root finding).
     const Polynomial& bqScaled() const { return m_bqScaled; }
     /// alpha - beta for m >= 1, 1 for m = 0.
     double scale() const { return m_scale; }
-    /// max |coefficient of K A_beta + z^-m B0 B'_Q - A_alpha| / max |coefficient of A_alpha|,
-    /// evaluated on expanded polynomials in double precision.
+    /// max |coefficient of K A_beta + z^-m B0 B'_Q - A_alpha| / max |coefficient of A_alpha| for
+    /// the double coefficients of K and B'_Q, evaluated in double-double arithmetic (the true
+    /// residual of what the design uses, not the rounding of its evaluation).
     double residual() const { return m_residual; }
     /// (A_alpha - K A_beta)(x) / scale() = x^m B0(x) bqScaled(x) at x = z^-1, evaluated from the
     /// band factors (and D~ from its factors), never from the expanded remainder: accurate

@@ -232,7 +232,9 @@ TEST(BandDiophantine, MatchesTheClosedFormOfOEq12) {
         EXPECT_NEAR(dut.bqPrime()[0], b0, 1e-15 * std::abs(b0));
         EXPECT_NEAR(dut.bqPrime()[1], b1, 1e-15 * std::abs(b1));
         EXPECT_EQ(dut.scale(), alpha - 1.0);
-        EXPECT_EQ(dut.residual(), 0.0);
+        // The true residual of the double coefficients (issue 16: evaluated in double-double):
+        // one rounding of K and B'_Q.
+        EXPECT_LT(dut.residual(), 2e-16);
     }
 }
 
@@ -269,21 +271,47 @@ TEST(BandDiophantine, AgreesWithA100DigitSolution) {
     }
 }
 
-// The largest design allowed: 24 bands, m = 20. The series of D~/A_beta is computed on the
-// expanded A_beta, whose coefficients reach 1e6 here; K loses 6 digits. Measured: K 5.3e-7,
-// B'_Q 1.0e-5 relative, residual 5.3e-11. This guards against getting worse; the structured
-// series (band by band) is the way to the 1e-10 a later issue asks for.
-TEST(BandDiophantine, LargestDesignKeepsItsMeasuredAccuracy) {
-    std::vector<double> bands;
-    for (int i = 0; i < kMaxBands; ++i) {
-        bands.push_back(100.0 + 500.0 * i);
+// Issue 16: the largest designs (24 bands, m up to 20) within 1e-10 relative of the 100-digit
+// solution, K and B'_Q alike. In double (the series on the expanded A_beta, whose coefficients
+// reach 1e6 to 1e13 here) the issue measured K off by 6.2e-4 and q.num by 1.8e-3 at m = 20,
+// alpha 0.9; the double-double solve measures at most 2.2e-15 (K) and 1.8e-14 (B'_Q), the size
+// of the rounding of cos w_i (the oracle's cosines have 100 digits).
+TEST(BandDiophantine, TenAndTwentyFourBandsAgreeWithA100DigitSolutionTo1e10) {
+    std::vector<std::pair<std::string, DesignSpec>> cases;
+    std::vector<double> b10, b24, b24Dense;
+    for (int i = 0; i < 10; ++i) {
+        b10.push_back(20.0 + 95.0 * i);  // bench/design_bench.cpp
     }
-    const BandEquation e = equation(spec(bands, 0.99, kMaxDelay));
-    const BandDiophantine dut = BandDiophantine::solve(e);
-    const Accuracy a = accuracy(e, dut);
-    EXPECT_LT(a.k, 5e-6);
-    EXPECT_LT(a.bq, 1e-4);
-    EXPECT_LT(a.residual, 5e-10);
+    for (int i = 0; i < kMaxBands; ++i) {
+        b24.push_back(100.0 + 500.0 * i);
+        b24Dense.push_back(20.0 + 50.0 * i);  // residual 6.5e-7 at m = 20 before issue 16
+    }
+    for (double alpha : {0.9, 0.999}) {
+        for (int m : {1, 5, kMaxDelay}) {
+            const std::string tag = " alpha " + std::to_string(alpha) + " m " + std::to_string(m);
+            cases.emplace_back("10 bands" + tag, spec(b10, alpha, m, 2500.0));
+            cases.emplace_back("24 bands" + tag, spec(b24, alpha, m));
+            cases.emplace_back("24 bands at 2500 Hz" + tag, spec(b24Dense, alpha, m, 2500.0));
+        }
+    }
+    double worstK = 0.0, worstBq = 0.0;
+    for (const auto& [name, s] : cases) {
+        SCOPED_TRACE(name);
+        const BandEquation e = equation(s);
+        const BandDiophantine dut = BandDiophantine::solve(e);
+        const Accuracy a = accuracy(e, dut);
+        EXPECT_LT(a.k, 1e-10);
+        EXPECT_LT(a.bq, 1e-10);
+        // Residual of the Diophantine equation: exact (100 digits, with the 100-digit cosines of
+        // the oracle, so it includes the rounding of cos w_i) and as the solver reports it (its
+        // own double cosines, in double-double).
+        EXPECT_LT(a.residual, 1e-14);
+        EXPECT_LT(dut.residual(), 1e-15);
+        worstK = std::max(worstK, a.k);
+        worstBq = std::max(worstBq, a.bq);
+    }
+    std::printf("24/10 bands, m 1/5/20, alpha 0.9/0.999: K %.2g, B'_Q %.2g relative\n", worstK,
+                worstBq);
 }
 
 TEST(BandDiophantine, RandomEquationsHaveTheMinimumOrderAndAnExactRemainder) {
