@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 #include "core/decibel.h"
@@ -12,9 +13,33 @@ namespace waterbed {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+/// Log-spaced points of the peak search (plus 51 around every band, bandRefinedGrid): 2000 put
+/// neighbours 0.6 % apart, and the golden-section refinement between them finds the maximum;
+/// 4000 doubled the cost of designMetrics for the same peaks (issue 16).
+constexpr int kPeakGridPoints = 2000;
+
+/// sum_i ln|2 (cos w - cos w_i)| = ln|A_1(e^{jw})|: the log singularities of ln|1 - z^-m Q| at
+/// the bands when beta = 1 and g = 1 (A_1 = A_beta is then a factor of 1 - z^-m Q in every
+/// method: Y eq. 12, O eq. 14, Y eq. 17).
+double lnA1(const std::vector<double>& cosBands, double w) {
+    const double c = std::cos(w);
+    double p = 1.0, s = 0.0;
+    for (double ci : cosBands) {
+        p *= 2.0 * (c - ci);
+        if (std::abs(p) < 1e-200 || std::abs(p) > 1e200) {  // keep the product in range
+            s += std::log(std::abs(p));
+            p = 1.0;
+        }
+    }
+    return s + std::log(std::abs(p));
+}
 
 /// Numeric side of Y Corollary 4: integral_0^pi ln|1 - e^{-jmw} Q| dw, with break points at the
-/// (log-singular) bands.
+/// (log-singular) bands. With beta = 1 and g = 1 the singular part ln|A_1| is subtracted: its
+/// integral over [0, pi] is exactly 0 (Jensen's formula for 1 - 2 cos(w_i) x + x^2, whose zeros
+/// lie on the unit circle; the integrand is even in w), and the rest is smooth, so the adaptive
+/// quadrature needs a few hundred nodes per band instead of bisecting 45 times towards every
+/// band (issue 16: that was most of designMetrics' time).
 double bodeIntegralNumeric(const QDesign& q) {
     std::vector<double> brk{0.0};
     for (double w : q.bandsRad()) {
@@ -22,9 +47,15 @@ double bodeIntegralNumeric(const QDesign& q) {
     }
     brk.push_back(kPi);
     std::sort(brk.begin(), brk.end());
-    auto lnOm = [&q](double w) {
+    const bool singular = q.spec().beta == 1.0 && q.spec().g == 1.0;
+    std::vector<double> cosBands;
+    for (double w : q.bandsRad()) {
+        cosBands.push_back(std::cos(w));
+    }
+    auto lnOm = [&q, &cosBands, singular](double w) {
         const double v = std::abs(q.oneMinusZmQ(w));
-        return v > 0 ? std::log(v) : std::log(1e-300);
+        const double l = v > 0 ? std::log(v) : std::log(1e-300);
+        return singular ? l - lnA1(cosBands, w) : l;
     };
     double total = 0;
     for (std::size_t i = 0; i + 1 < brk.size(); ++i) {
@@ -37,7 +68,9 @@ double bodeIntegralNumeric(const QDesign& q) {
 }
 
 /// -3 dB stop bands: contiguous regions of the grid below 1/sqrt(2), edges by bisection.
-std::vector<StopBand> stopBands(const QDesign& q, const std::vector<double>& grid) {
+/// `mag` holds |1 - z^-m Q| on `grid` (evaluated once for the peak and the stop bands).
+std::vector<StopBand> stopBands(const QDesign& q, const std::vector<double>& grid,
+                                const std::vector<double>& mag) {
     const double fs = q.spec().fs;
     auto omMag = [&q](double w) { return std::abs(q.oneMinusZmQ(w)); };
     const double thr = std::sqrt(0.5);
@@ -56,7 +89,7 @@ std::vector<StopBand> stopBands(const QDesign& q, const std::vector<double>& gri
     bool in = false;
     double lo = 0;
     for (std::size_t i = 0; i < grid.size(); ++i) {
-        const bool below = omMag(grid[i]) < thr;
+        const bool below = mag[i] < thr;
         if (below && !in) {
             lo = i == 0 ? grid[0] : edge(grid[i - 1], grid[i]);
             in = true;
@@ -88,16 +121,38 @@ void corollary6(const QDesign& q, WaterbedMetrics& mt) {
     }
 }
 
+/// peakOnGrid(grid, f, fs) for values mag[i] = f(grid[i]) already computed: the best grid point
+/// (the first largest finite value) with its two neighbours is the grid peakOnGrid refines on.
+Peak peakOfValues(const std::vector<double>& grid, const std::vector<double>& mag,
+                  const std::function<double(double)>& f, double fs) {
+    std::size_t best = 0;
+    double bv = -1;
+    for (std::size_t i = 0; i < mag.size(); ++i) {
+        if (std::isfinite(mag[i]) && mag[i] > bv) {
+            bv = mag[i];
+            best = i;
+        }
+    }
+    const std::size_t lo = best == 0 ? 0 : best - 1, hi = std::min(best + 1, grid.size() - 1);
+    return peakOnGrid(std::vector<double>(grid.begin() + static_cast<long>(lo),
+                                          grid.begin() + static_cast<long>(hi) + 1),
+                      f, fs);
+}
+
 }  // namespace
 
 WaterbedMetrics designMetrics(const QDesign& q) {
     WaterbedMetrics mt;
     const double fs = q.spec().fs;
     // DC belongs to the search: for low bands |1 - z^-m Q| often peaks exactly there.
-    auto grid = bandRefinedGrid(q.bandsRad(), q.spec().alpha, 1e-5, 4000, true);
+    auto grid = bandRefinedGrid(q.bandsRad(), q.spec().alpha, 1e-5, kPeakGridPoints, true);
     grid.insert(grid.begin(), 0.0);
     auto omMag = [&q](double w) { return std::abs(q.oneMinusZmQ(w)); };
-    mt.peakAmplification = peakOnGrid(grid, omMag, fs);
+    std::vector<double> mag(grid.size());
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+        mag[i] = omMag(grid[i]);
+    }
+    mt.peakAmplification = peakOfValues(grid, mag, omMag, fs);
 
     // Bode integral, Y Corollary 4.
     mt.bodeNumeric = bodeIntegralNumeric(q);
@@ -114,7 +169,7 @@ WaterbedMetrics designMetrics(const QDesign& q) {
     for (double w : q.bandsRad()) {
         mt.bandAttenuationDb.push_back(toDb(omMag(w)));
     }
-    mt.stopbands = stopBands(q, grid);
+    mt.stopbands = stopBands(q, grid, mag);
     mt.qMaxPoleRadius = maxAbs(q.qSos().poles());
     mt.qStable = mt.qMaxPoleRadius < 1.0;
     corollary6(q, mt);
