@@ -202,6 +202,26 @@ void validateFixedZeros(const DesignSpec& s) {
 
 // ---- the stages of Q ------------------------------------------------------------------------
 
+/// Relative root accuracy the coefficients must give for their roots to be used as they are
+/// (issue 16 asks 1e-10 of q.num; the 10-band design of bench/ gives 5e-12).
+constexpr double kCoefficientRootTol = 1e-11;
+
+/// The z-roots of the real polynomial p (leading z^-1 factors removed). Above degree 2 from the
+/// coefficients by Aberth's iteration (aberthZRoots, no companion matrix); where the coefficients
+/// do not fix the roots to kCoefficientRootTol (clustered roots near the unit circle,
+/// docs/numerics.md) the roots are refined on the accurate structural evaluation nOfX, as every
+/// root was before issue 16.
+std::vector<cplx> polishedZRoots(const Polynomial& p, const std::function<cplx(cplx)>& nOfX) {
+    if (Polynomial(p).trim().degree() <= 2) {
+        return refineZRoots(p.zRoots(), nOfX);
+    }
+    const CoefficientRoots r = aberthZRoots(p);
+    if (r.conditionError <= kCoefficientRootTol) {
+        return r.roots;
+    }
+    return refineZRoots(std::isfinite(r.conditionError) ? r.roots : p.zRoots(), nOfX);
+}
+
 /// One stage of Q: z^-delay * gain * prod(zeros) / A_alpha^p, with every zero factor of degree
 /// <= 2 and constant term 1 (exact where it is known: B0's factors).
 struct QStage {
@@ -221,7 +241,7 @@ QStage directQ0(const BandDiophantine& sol, const FactoredPoly& b0) {
     q0.delay = lead.delay;
     q0.gain = sol.scale() * lead.gain;
     const int sh = sol.equation().m + lead.delay;
-    auto bqRoots = refineZRoots(dropLeading(bqT, lead.delay).zRoots(), [&](cplx x) {
+    auto bqRoots = polishedZRoots(dropLeading(bqT, lead.delay), [&](cplx x) {
         return sol.scaledRemainderX(x) / (powi(x, sh) * b0.evalX(x));
     });
     q0.zeros = b0.factors;
@@ -239,7 +259,7 @@ QStage multiQ0(const std::vector<double>& cosW, double alpha, double beta, int m
     const Polynomial n1 = dropLeading(bandDifference(cosW, alpha, beta), 1);
     const LeadingDelay lead = leadingDelay(n1);
     const int s = lead.delay;
-    auto r1 = refineZRoots(dropLeading(n1, s).zRoots(), [&cosW, alpha, beta, s](cplx x) {
+    auto r1 = polishedZRoots(dropLeading(n1, s), [&cosW, alpha, beta, s](cplx x) {
         return bandDifferenceX(cosW, alpha, beta, x) / powi(x, 1 + s);
     });
     QStage q0;
@@ -255,13 +275,17 @@ QStage multiQ0(const std::vector<double>& cosW, double alpha, double beta, int m
 
 /// The cascaded IIR enhancement of Y eq. (17): q times (A_alpha - eta A_1)/A_alpha, with the
 /// numerator (1 - eta) A_alpha + eta (alpha - 1) D~(alpha, 1) (no subtraction of A_1 from A_alpha).
+Polynomial etaNumerator(const FactoredPoly& aA, const std::vector<double>& cosW, double alpha,
+                        double eta) {
+    return (1.0 - eta) * aA.expand() + (eta * (alpha - 1.0)) * bandDifference(cosW, alpha, 1.0);
+}
+
 void cascadeEta(QStage& q, const FactoredPoly& aA, const std::vector<double>& cosW, double alpha,
                 double eta) {
-    const Polynomial ne =
-        (1.0 - eta) * aA.expand() + (eta * (alpha - 1.0)) * bandDifference(cosW, alpha, 1.0);
+    const Polynomial ne = etaNumerator(aA, cosW, alpha, eta);
     const LeadingDelay lead = leadingDelay(ne);
     const int s = lead.delay;
-    auto re = refineZRoots(dropLeading(ne, s).zRoots(), [&, s](cplx x) {
+    auto re = polishedZRoots(dropLeading(ne, s), [&, s](cplx x) {
         return ((1.0 - eta) * aA.evalX(x) +
                 eta * (alpha - 1.0) * bandDifferenceX(cosW, alpha, 1.0, x)) /
                powi(x, s);
@@ -326,7 +350,7 @@ OneMinusZeros oneMinusZeros(const QDesign& d, int p) {
     auto nEval = [&d, p](cplx x) { return powi(d.aAlpha().evalX(x), p) * d.oneMinusZmQX(x); };
     if (spec.method == Method::Direct && spec.g == 1.0 && !spec.eta) {
         // 1 - z^-m Q = K A_beta / A_alpha (Y eq. 12): zeros of K and the exact zeros of A_beta.
-        return {refineZRoots(d.k().zRoots(), nEval), aB.factors};
+        return {polishedZRoots(d.k(), nEval), aB.factors};
     }
     std::vector<double> cosW;
     for (double w : d.bandsRad()) {
@@ -348,8 +372,42 @@ OneMinusZeros oneMinusZeros(const QDesign& d, int p) {
     return {refineZRoots(Polynomial(n).trim(1e-15).zRoots(), nEval), {}};
 }
 
+/// The expanded numerator of the direct Q from the solve's coefficients: g B0 B'_Q (Y eq. 15,
+/// Prop. 5), times the eta numerator (Y eq. 17); the first `delay` coefficients (the leading
+/// z^-1 factors of the SOS) exactly zero.
+Polynomial directNumerator(const QDesign& d, const Polynomial& bqPrime, int delay) {
+    const DesignSpec& spec = d.spec();
+    Polynomial num = spec.g * (d.b0().expand() * bqPrime);
+    if (spec.eta) {
+        std::vector<double> cosW;
+        for (double w : d.bandsRad()) {
+            cosW.push_back(std::cos(w));
+        }
+        num = num * etaNumerator(d.aAlpha(), cosW, spec.alpha, *spec.eta);
+    }
+    for (int i = 0; i < delay && i < static_cast<int>(num.size()); ++i) {
+        num.coeffs()[static_cast<std::size_t>(i)] = 0.0;
+    }
+    return num.trim();
+}
+
+/// max |coefficient of the SOS numerator - qNum()| / max |coefficient of qNum()|: how well the
+/// zeros found for the sections reproduce the numerator (0 when qNum() is the SOS's own).
+double sosNumeratorError(const QDesign& d) {
+    const Polynomial diff = d.qSos().numerator() - d.qNum();
+    const double mx = d.qNum().maxAbsCoeff();
+    return mx > 0 ? diff.maxAbsCoeff() / mx : 0.0;
+}
+
 std::vector<std::string> designWarnings(const QDesign& d) {
     std::vector<std::string> w;
+    const double sosErr = sosNumeratorError(d);
+    if (sosErr > 1e-10) {
+        w.push_back("the second-order sections of Q reproduce its numerator B0 B'_Q only to " +
+                    formatExact(sosErr) +
+                    " relative: the zeros of Q are numerically delicate (many bands, or bands "
+                    "close together); q.num is accurate, the SOS rows are not to that digit");
+    }
     if (d.diophantineResidual() > 1e-8) {
         w.push_back("Diophantine residual " + formatExact(d.diophantineResidual()) +
                     " is large: the design is numerically delicate (bands very close "
@@ -453,6 +511,9 @@ QDesign QDesign::design(const DesignSpec& spec) {
     d.m_qSos = Sos::fromFactors(q.zeros, qPoles, q.gain);
     for (int i = 0; i < q.delay; ++i) {
         d.m_qSos.sections().push_back(Biquad{0.0, 1.0, 0.0, 1.0, 0.0, 0.0});
+    }
+    if (spec.method == Method::Direct) {
+        d.m_qNum = directNumerator(d, d.m_bqPrime, q.delay);
     }
     const OneMinusZeros om = oneMinusZeros(d, q.p);
     auto omFactors = Sos::rootFactors(om.computed);

@@ -88,8 +88,11 @@ public:
     const Polynomial& k() const { return m_k; }
     /// B'_Q of Y eq. (15) (B_Q when there are no fixed zeros), direct method; before detuning.
     const Polynomial& bqPrime() const { return m_bqPrime; }
-    /// Expanded numerator / denominator of the final Q (display and export only).
-    Polynomial qNum() const { return m_qSos.numerator(); }
+    /// Expanded numerator / denominator of the final Q (display and export only). For the direct
+    /// method the numerator is g B0 B'_Q (times the eta numerator) from the solve's coefficients,
+    /// accurate where the SOS zeros of many bands are not (issue 16; a warning says when the
+    /// sections depart from it by more than 1e-10 relative); otherwise the SOS's own.
+    Polynomial qNum() const { return m_qNum.empty() ? m_qSos.numerator() : m_qNum; }
     Polynomial qDen() const { return m_qSos.denominator(); }
 
     const FactoredPoly& aAlpha() const { return m_aAlpha; }
@@ -117,7 +120,7 @@ private:
     std::vector<double> m_sinHalf, m_cosHalf;  // sin(w_i/2), cos(w_i/2): unit-circle evaluation
     std::vector<double> m_cosW;                // cos(w_i): evaluation off the unit circle
     FactoredPoly m_aAlpha, m_aBeta, m_b0;
-    Polynomial m_k, m_bqPrime;
+    Polynomial m_k, m_bqPrime, m_qNum;
     Sos m_qSos, m_omSos;
     double m_residual = 0.0;
     std::vector<std::string> m_warnings;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 namespace waterbed {
 
@@ -74,6 +76,102 @@ std::vector<cplx> refineZRoots(std::vector<cplx> z, const std::function<cplx(cpl
         }
     }
     return z;
+}
+
+namespace {
+
+/// g(z) / g'(z) of g(z) = sum_j a_j z^(d-j) (a = p's coefficients, a_0 = p_0 leads), and the
+/// relative rounding bound of g(z): Horner in z for |z| <= 1, in x = 1/z otherwise
+/// (g = z^d P(x), g' = z^(d-1) (d P(x) - x P'(x))).
+struct NewtonStep {
+    cplx ratio;
+    double noise;  ///< eps * sum_j |a_j| |z|^(d-j) / |g(z)|
+};
+
+NewtonStep newtonStep(const std::vector<double>& a, cplx z) {
+    const std::size_t d = a.size() - 1;
+    constexpr double eps = std::numeric_limits<double>::epsilon();
+    if (std::abs(z) <= 1.0) {
+        cplx b = a[0], db = 0.0;
+        double s = std::abs(a[0]);
+        const double az = std::abs(z);
+        for (std::size_t j = 1; j <= d; ++j) {
+            db = db * z + b;
+            b = b * z + a[j];
+            s = s * az + std::abs(a[j]);
+        }
+        return {divFast(b, db), eps * s / std::abs(b)};
+    }
+    const cplx x = std::conj(z) / std::norm(z);
+    const double ax = std::abs(x);
+    cplx pv = a[d], dp = 0.0;
+    double s = std::abs(a[d]);
+    for (std::size_t j = d; j-- > 0;) {
+        dp = dp * x + pv;
+        pv = pv * x + a[j];
+        s = s * ax + std::abs(a[j]);
+    }
+    const cplx den = static_cast<double>(d) * pv - x * dp;
+    return {divFast(z * pv, den), eps * s / std::abs(pv)};
+}
+
+}  // namespace
+
+CoefficientRoots aberthZRoots(const Polynomial& pIn) {
+    Polynomial p = pIn;
+    p.trim();
+    const std::vector<double>& a = p.coeffs();
+    const std::size_t d = a.size() - 1;
+    CoefficientRoots out;
+    const double radius = std::pow(std::abs(a[d] / a[0]), 1.0 / static_cast<double>(d));
+    std::vector<cplx>& z = out.roots;
+    for (std::size_t k = 0; k < d; ++k) {
+        z.push_back(std::polar(radius, (2.0 * std::numbers::pi * static_cast<double>(k) + 0.4) /
+                                           static_cast<double>(d)));
+    }
+    std::vector<bool> done(d, false);
+    std::vector<double> noise(d, 0.0);
+    bool all = false;
+    int it = 0;
+    for (; it < 100 && !all; ++it) {
+        all = true;
+        for (std::size_t k = 0; k < d; ++k) {
+            if (done[k]) {
+                continue;
+            }
+            const NewtonStep n = newtonStep(a, z[k]);
+            // sum_j 1 / (z_k - z_j) as conj / norm: the library's complex division (with its
+            // overflow checks) was most of the time.
+            cplx sum = 0.0;
+            for (std::size_t j = 0; j < d; ++j) {
+                if (j != k) {
+                    const cplx dz = z[k] - z[j];
+                    sum += std::conj(dz) / std::norm(dz);
+                }
+            }
+            const cplx step = divFast(n.ratio, 1.0 - n.ratio * sum);
+            z[k] -= step;
+            noise[k] = n.noise;
+            // Converged: the step is at the rounding level, or |g| is below its rounding bound.
+            done[k] = std::abs(step) <= 4e-16 * std::abs(z[k]) || n.noise >= 1.0;
+            all = all && done[k];
+        }
+    }
+    out.iterations = it;
+    out.conditionError = 0.0;
+    for (std::size_t k = 0; k < d; ++k) {
+        if (!done[k] || !std::isfinite(z[k].real()) || !std::isfinite(z[k].imag())) {
+            out.conditionError = std::numeric_limits<double>::infinity();
+            continue;
+        }
+        // Relative root error ~ (rounding of g) / (|z| |g'|) = noise |g / (z g')|.
+        const NewtonStep n = newtonStep(a, z[k]);
+        out.conditionError = std::max(out.conditionError, std::abs(n.ratio / z[k]) * n.noise);
+        if (std::abs(z[k].imag()) <= 1e-13 * std::abs(z[k])) {
+            z[k] = z[k].real();
+        }
+    }
+    return out;
 }
 
 }  // namespace waterbed

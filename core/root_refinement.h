@@ -25,4 +25,20 @@ namespace waterbed {
 std::vector<cplx> refineZRoots(std::vector<cplx> z, const std::function<cplx(cplx)>& nOfX,
                                bool realPoly = true);
 
+/// The z-plane roots of a real polynomial p(z^-1) = p_0 + p_1 z^-1 + ... + p_d z^-d (ascending,
+/// p_0 != 0, p_d != 0 after trimming), found by Aberth-Ehrlich iteration on the coefficients
+/// (Horner in z inside the unit circle, in z^-1 outside, so every evaluation is stable), started
+/// on a circle of the roots' geometric-mean radius; no companion matrix (its complex Schur form
+/// was two thirds of the design time, issue 16).
+struct CoefficientRoots {
+    std::vector<cplx> roots;
+    /// max over the roots of the estimated relative error eps sum_j |a_j| |z|^(d-j) /
+    /// (|z| |g'(z)|) of g(z) = z^d p(1/z): how far the coefficients determine the roots. Infinity
+    /// if the iteration did not converge.
+    double conditionError = 0.0;
+    int iterations = 0;  ///< sweeps used (at most 100)
+};
+/// @pre p has degree >= 1 after trimming and p[0] != 0 (leading z^-1 factors removed).
+CoefficientRoots aberthZRoots(const Polynomial& p);
+
 }  // namespace waterbed

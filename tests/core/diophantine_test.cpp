@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <cmath>
 #include <numbers>
@@ -294,7 +295,7 @@ TEST(BandDiophantine, TenAndTwentyFourBandsAgreeWithA100DigitSolutionTo1e10) {
             cases.emplace_back("24 bands at 2500 Hz" + tag, spec(b24Dense, alpha, m, 2500.0));
         }
     }
-    double worstK = 0.0, worstBq = 0.0;
+    double worstK = 0.0, worstBq = 0.0, worstQNum = 0.0, worstSos = 0.0;
     for (const auto& [name, s] : cases) {
         SCOPED_TRACE(name);
         const BandEquation e = equation(s);
@@ -309,9 +310,29 @@ TEST(BandDiophantine, TenAndTwentyFourBandsAgreeWithA100DigitSolutionTo1e10) {
         EXPECT_LT(dut.residual(), 1e-15);
         worstK = std::max(worstK, a.k);
         worstBq = std::max(worstBq, a.bq);
+        // The design's q.num (the expanded SOS numerator: its zeros found from B'_Q) and K.
+        const QDesign q = QDesign::design(s);
+        const HpSolution ref = solveBandHp(e);
+        const double qNum = relCoeffError(q.qNum(), ref.y);
+        const double sosNum = relCoeffError(q.qSos().numerator(), ref.y);
+        EXPECT_LT(relCoeffError(q.k(), ref.k), 1e-10);
+        EXPECT_LT(qNum, 1e-10);
+        // The sections agree to 1e-10, or the design says that they do not.
+        const bool warned =
+            std::any_of(q.warnings().begin(), q.warnings().end(), [](const std::string& w) {
+                return w.find("numerically delicate") != std::string::npos;
+            });
+        EXPECT_TRUE(sosNum < 1e-10 || warned) << sosNum;
+        if (sosNum < 5e-11) {
+            EXPECT_FALSE(warned) << sosNum;  // no false alarm
+        }
+        worstQNum = std::max(worstQNum, qNum);
+        worstSos = std::max(worstSos, sosNum);
     }
-    std::printf("24/10 bands, m 1/5/20, alpha 0.9/0.999: K %.2g, B'_Q %.2g relative\n", worstK,
-                worstBq);
+    std::printf(
+        "24/10 bands, m 1/5/20, alpha 0.9/0.999: K %.2g, B'_Q %.2g, q.num %.2g, SOS numerator "
+        "%.2g relative\n",
+        worstK, worstBq, worstQNum, worstSos);
 }
 
 TEST(BandDiophantine, RandomEquationsHaveTheMinimumOrderAndAnExactRemainder) {

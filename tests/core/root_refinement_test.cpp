@@ -84,3 +84,50 @@ TEST(RootRefinement, ComplexCoefficientsKeepTheirComplexRoots) {
     EXPECT_LT(nearest({a, b}, dut[1]), 1e-14);
     EXPECT_NE(dut[1].imag(), 0.0);
 }
+
+// Issue 16: the roots of B'_Q come from the coefficients by Aberth's iteration (no companion
+// matrix). Known roots of moduli 0.3 to 3, real and complex, degree 19.
+TEST(AberthZRoots, FindsKnownRootsFromTheCoefficients) {
+    std::vector<cplx> exact{0.45, -1.3, 2.5};
+    for (int k = 0; k < 8; ++k) {
+        const cplx z = std::polar(0.3 + 0.35 * k, 0.2 + 0.37 * k);
+        exact.push_back(z);
+        exact.push_back(std::conj(z));
+    }
+    const Polynomial p = polyFromZRoots(exact, 0.7);
+    const CoefficientRoots dut = aberthZRoots(p);
+    ASSERT_EQ(dut.roots.size(), exact.size());
+    for (const cplx& z : exact) {
+        EXPECT_LT(nearest(dut.roots, z), 1e-12) << z;
+    }
+    for (const cplx& z : dut.roots) {
+        EXPECT_LT(nearest(exact, z), 1e-12) << z;
+    }
+    EXPECT_LT(dut.conditionError, 1e-12);
+    // Real roots come back exactly real (Sos::rootFactors pairs on that).
+    int real = 0;
+    for (const cplx& z : dut.roots) {
+        real += z.imag() == 0.0;
+    }
+    EXPECT_EQ(real, 3);
+}
+
+// Clustered roots near the unit circle are not fixed by the expanded coefficients: the estimate
+// says so (the design then refines on its structural evaluation).
+TEST(AberthZRoots, FlagsClusteredRootsAsIllConditioned) {
+    std::vector<cplx> exact;
+    for (int k = 0; k < 8; ++k) {
+        const cplx z = std::polar(0.9995, 1.0 + 0.001 * k);
+        exact.push_back(z);
+        exact.push_back(std::conj(z));
+    }
+    const CoefficientRoots dut = aberthZRoots(polyFromZRoots(exact));
+    ASSERT_EQ(dut.roots.size(), exact.size());
+    EXPECT_GT(dut.conditionError, 1e-8);
+    // The estimate is an upper bound of the actual error, not a wild guess.
+    double worst = 0.0;
+    for (const cplx& z : dut.roots) {
+        worst = std::max(worst, nearest(exact, z));
+    }
+    EXPECT_LT(worst, 100.0 * dut.conditionError);
+}
