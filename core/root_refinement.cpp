@@ -91,19 +91,20 @@ struct NewtonStep {
 NewtonStep newtonStep(const std::vector<double>& a, cplx z) {
     const std::size_t d = a.size() - 1;
     constexpr double eps = std::numeric_limits<double>::epsilon();
-    if (std::abs(z) <= 1.0) {
+    // |.| as sqrt(norm): std::abs on complex calls hypot, a fifth of the design time.
+    if (std::norm(z) <= 1.0) {
         cplx b = a[0], db = 0.0;
         double s = std::abs(a[0]);
-        const double az = std::abs(z);
+        const double az = std::sqrt(std::norm(z));
         for (std::size_t j = 1; j <= d; ++j) {
             db = db * z + b;
             b = b * z + a[j];
             s = s * az + std::abs(a[j]);
         }
-        return {divFast(b, db), eps * s / std::abs(b)};
+        return {divFast(b, db), eps * s / std::sqrt(std::norm(b))};
     }
     const cplx x = std::conj(z) / std::norm(z);
-    const double ax = std::abs(x);
+    const double ax = std::sqrt(std::norm(x));
     cplx pv = a[d], dp = 0.0;
     double s = std::abs(a[d]);
     for (std::size_t j = d; j-- > 0;) {
@@ -112,7 +113,7 @@ NewtonStep newtonStep(const std::vector<double>& a, cplx z) {
         s = s * ax + std::abs(a[j]);
     }
     const cplx den = static_cast<double>(d) * pv - x * dp;
-    return {divFast(z * pv, den), eps * s / std::abs(pv)};
+    return {divFast(z * pv, den), eps * s / std::sqrt(std::norm(pv))};
 }
 
 }  // namespace
@@ -153,7 +154,7 @@ CoefficientRoots aberthZRoots(const Polynomial& pIn) {
             z[k] -= step;
             noise[k] = n.noise;
             // Converged: the step is at the rounding level, or |g| is below its rounding bound.
-            done[k] = std::abs(step) <= 4e-16 * std::abs(z[k]) || n.noise >= 1.0;
+            done[k] = std::norm(step) <= 1.6e-31 * std::norm(z[k]) || n.noise >= 1.0;
             all = all && done[k];
         }
     }
