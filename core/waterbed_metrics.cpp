@@ -18,20 +18,39 @@ constexpr double kPi = std::numbers::pi;
 /// 4000 doubled the cost of designMetrics for the same peaks (issue 16).
 constexpr int kPeakGridPoints = 2000;
 
-/// sum_i ln|2 (cos w - cos w_i)| = ln|A_1(e^{jw})|: the log singularities of ln|1 - z^-m Q| at
-/// the bands when beta = 1 and g = 1 (A_1 = A_beta is then a factor of 1 - z^-m Q in every
-/// method: Y eq. 12, O eq. 14, Y eq. 17).
-double lnA1(const std::vector<double>& cosBands, double w) {
-    const double c = std::cos(w);
-    double p = 1.0, s = 0.0;
-    for (double ci : cosBands) {
-        p *= 2.0 * (c - ci);
-        if (std::abs(p) < 1e-200 || std::abs(p) > 1e200) {  // keep the product in range
-            s += std::log(std::abs(p));
+/// sin and cos of w_i / 2 for every band: ln|A_1| below without a libm call per band.
+struct HalfAngles {
+    std::vector<double> s, c;
+};
+
+HalfAngles halfAngles(const std::vector<double>& bandsRad) {
+    HalfAngles h;
+    for (double w : bandsRad) {
+        h.s.push_back(std::sin(0.5 * w));
+        h.c.push_back(std::cos(0.5 * w));
+    }
+    return h;
+}
+
+/// ln|A_1(e^{jw})| = sum_i ln|2 (cos w - cos w_i)| = sum_i ln|4 sin((w - w_i)/2) sin((w + w_i)/2)|:
+/// the log singularities of ln|1 - z^-m Q| at the bands when beta = 1 and g = 1 (A_1 = A_beta is
+/// then a factor of 1 - z^-m Q in every method: Y eq. 12, O eq. 14, Y eq. 17). The sines come
+/// from angle addition on sin/cos(w/2) and sin/cos(w_i/2), so cos w - cos w_i never cancels to 0
+/// near Nyquist (a band at fs/2 - 1e-7 Hz); a factor that is exactly 0 (w on a band) counts as
+/// 1e-300, as ln|1 - z^-m Q| does.
+double lnA1(const HalfAngles& h, double w) {
+    const double sw = std::sin(0.5 * w), cw = std::cos(0.5 * w);
+    double p = 1.0, sum = 0.0;
+    for (std::size_t i = 0; i < h.s.size(); ++i) {
+        const double s1 = sw * h.c[i] - cw * h.s[i];  // sin((w - w_i)/2)
+        const double s2 = sw * h.c[i] + cw * h.s[i];  // sin((w + w_i)/2)
+        p *= std::max(std::abs(4.0 * s1 * s2), 1e-300);
+        if (p < 1e-200 || p > 1e200) {  // keep the product in range
+            sum += std::log(p);
             p = 1.0;
         }
     }
-    return s + std::log(std::abs(p));
+    return sum + std::log(p);
 }
 
 /// Numeric side of Y Corollary 4: integral_0^pi ln|1 - e^{-jmw} Q| dw, with break points at the
@@ -48,14 +67,11 @@ double bodeIntegralNumeric(const QDesign& q) {
     brk.push_back(kPi);
     std::sort(brk.begin(), brk.end());
     const bool singular = q.spec().beta == 1.0 && q.spec().g == 1.0;
-    std::vector<double> cosBands;
-    for (double w : q.bandsRad()) {
-        cosBands.push_back(std::cos(w));
-    }
-    auto lnOm = [&q, &cosBands, singular](double w) {
+    const HalfAngles half = halfAngles(q.bandsRad());
+    auto lnOm = [&q, &half, singular](double w) {
         const double v = std::abs(q.oneMinusZmQ(w));
         const double l = v > 0 ? std::log(v) : std::log(1e-300);
-        return singular ? l - lnA1(cosBands, w) : l;
+        return singular ? l - lnA1(half, w) : l;
     };
     double total = 0;
     for (std::size_t i = 0; i + 1 < brk.size(); ++i) {

@@ -48,3 +48,26 @@ TEST(Loop, Corollary6BoundHoldsForUnstableQZeros) {
     }
     EXPECT_GE(mt.peakAmplification.value, 1.0);  // Corollary 4/6: ||1 - z^-m Q|| >= 1
 }
+
+// Issue 16: with beta = 1 and g = 1 the quadrature integrates ln|1 - z^-m Q| - ln|A_1| (whose
+// integral is 0). Bands at the edges of (0, fs/2), where cos w - cos w_i would cancel to 0 over a
+// whole range of w (the first version gave an infinite integral for 1249.9999999 Hz), and ten
+// bands at m = 20, alpha 0.9: the numeric integral still equals Y Corollary 4.
+TEST(Waterbed, BodeIntegralWithTheBandSingularitiesSubtracted) {
+    for (double hz : {1249.9999999, 1e-6, 100.0}) {
+        SCOPED_TRACE(hz);
+        const WaterbedMetrics mt = designMetrics(QDesign::design(single(2500.0, hz, 2, 0.98)));
+        ASSERT_TRUE(std::isfinite(mt.bodeNumeric));
+        EXPECT_NEAR(mt.bodeNumeric, mt.bodeTheory, 1e-9);
+    }
+    DesignSpec s = single(2500.0, 20.0, 20, 0.9);
+    for (int i = 1; i < 10; ++i) {
+        s.bandsHz.push_back(20.0 + 95.0 * i);
+    }
+    const WaterbedMetrics mt = designMetrics(QDesign::design(s));
+    EXPECT_NEAR(mt.bodeNumeric, mt.bodeTheory, 1e-8 * std::max(1.0, mt.bodeTheory));
+    // Detuned (g < 1): nothing is subtracted, the same check holds.
+    s.g = 0.8;
+    const WaterbedMetrics mg = designMetrics(QDesign::design(s));
+    EXPECT_NEAR(mg.bodeNumeric, mg.bodeTheory, 1e-8 * std::max(1.0, mg.bodeTheory));
+}
