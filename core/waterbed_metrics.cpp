@@ -53,6 +53,27 @@ double lnA1(const HalfAngles& h, double w) {
     return sum + std::log(p);
 }
 
+/// ln|1 - z^-m Q| - ln|A_1| of the direct design with beta = 1, g = 1 and no eta:
+/// ln|K(e^{-jw})| - ln|A_alpha(e^{jw})| (Y eq. 12: 1 - z^-m Q = K A_1 / A_alpha), each band factor
+/// of A_alpha as |1 - alpha e^{jt}|^2 = (1 - alpha)^2 + 4 alpha sin^2(t/2) at t = w -+ w_i. Real
+/// arithmetic on the same half-angle sines as lnA1, a fifth of the cost of oneMinusZmQ.
+double lnRestDirect(const QDesign& q, const HalfAngles& h, double w) {
+    const double sw = std::sin(0.5 * w), cw = std::cos(0.5 * w);
+    const double a = q.spec().alpha, oa2 = (1.0 - a) * (1.0 - a);
+    double p = 1.0, sum = 0.0;
+    for (std::size_t i = 0; i < h.s.size(); ++i) {
+        const double s1 = sw * h.c[i] - cw * h.s[i];
+        const double s2 = sw * h.c[i] + cw * h.s[i];
+        p *= (oa2 + 4.0 * a * s1 * s1) * (oa2 + 4.0 * a * s2 * s2);
+        if (p < 1e-200 || p > 1e200) {
+            sum += std::log(p);
+            p = 1.0;
+        }
+    }
+    const double k = std::abs(q.k().evalX(cplx(cw * cw - sw * sw, -2.0 * sw * cw)));
+    return (k > 0 ? std::log(k) : std::log(1e-300)) - 0.5 * (sum + std::log(p));
+}
+
 /// Numeric side of Y Corollary 4: integral_0^pi ln|1 - e^{-jmw} Q| dw, with break points at the
 /// (log-singular) bands. With beta = 1 and g = 1 the singular part ln|A_1| is subtracted: its
 /// integral over [0, pi] is exactly 0 (Jensen's formula for 1 - 2 cos(w_i) x + x^2, whose zeros
@@ -68,7 +89,11 @@ double bodeIntegralNumeric(const QDesign& q) {
     std::sort(brk.begin(), brk.end());
     const bool singular = q.spec().beta == 1.0 && q.spec().g == 1.0;
     const HalfAngles half = halfAngles(q.bandsRad());
-    auto lnOm = [&q, &half, singular](double w) {
+    const bool direct = singular && q.spec().method == Method::Direct && !q.spec().eta;
+    auto lnOm = [&q, &half, singular, direct](double w) {
+        if (direct) {
+            return lnRestDirect(q, half, w);
+        }
         const double v = std::abs(q.oneMinusZmQ(w));
         const double l = v > 0 ? std::log(v) : std::log(1e-300);
         return singular ? l - lnA1(half, w) : l;
@@ -83,6 +108,37 @@ double bodeIntegralNumeric(const QDesign& q) {
     return total;
 }
 
+/// The zero of f between a and b (f(a) = fa and f(b) = fb of opposite signs) by the Illinois
+/// variant of regula falsi: superlinear, about 8 evaluations to full precision where the
+/// bisection it replaces took 50 per stop-band edge (issue 16). Falls back to the midpoint when
+/// the secant leaves the bracket; returns the end with the smaller |f| once the bracket is a few
+/// ulps wide.
+double crossing(const std::function<double(double)>& f, double a, double fa, double b, double fb) {
+    int side = 0;
+    for (int i = 0; i < 100 && fa != 0.0 && fb != 0.0; ++i) {
+        double c = (a * fb - b * fa) / (fb - fa);
+        if (!(c > std::min(a, b) && c < std::max(a, b))) {
+            c = 0.5 * (a + b);
+        }
+        if (c == a || c == b || std::abs(b - a) <= 4e-16 * std::abs(c)) {
+            break;
+        }
+        const double fc = f(c);
+        if ((fc < 0) == (fa < 0)) {
+            a = c;
+            fa = fc;
+            fb *= side == -1 ? 0.5 : 1.0;
+            side = -1;
+        } else {
+            b = c;
+            fb = fc;
+            fa *= side == 1 ? 0.5 : 1.0;
+            side = 1;
+        }
+    }
+    return std::abs(fa) <= std::abs(fb) ? a : b;
+}
+
 /// -3 dB stop bands: contiguous regions of the grid below 1/sqrt(2), edges by bisection.
 /// `mag` holds |1 - z^-m Q| on `grid` (evaluated once for the peak and the stop bands).
 std::vector<StopBand> stopBands(const QDesign& q, const std::vector<double>& grid,
@@ -90,16 +146,9 @@ std::vector<StopBand> stopBands(const QDesign& q, const std::vector<double>& gri
     const double fs = q.spec().fs;
     auto omMag = [&q](double w) { return std::abs(q.oneMinusZmQ(w)); };
     const double thr = std::sqrt(0.5);
-    auto edge = [&](double a, double b) {  // f(a) and f(b) on opposite sides of thr
-        const bool aBelow = omMag(a) < thr;
-        for (int i = 0; i < 100; ++i) {
-            const double mid = 0.5 * (a + b);
-            if (mid == a || mid == b) {
-                break;
-            }
-            ((omMag(mid) < thr) == aBelow ? a : b) = mid;
-        }
-        return 0.5 * (a + b);
+    auto edge = [&](std::size_t i) {  // mag[i - 1] and mag[i] on opposite sides of thr
+        return crossing([&](double w) { return omMag(w) - thr; }, grid[i - 1], mag[i - 1] - thr,
+                        grid[i], mag[i] - thr);
     };
     std::vector<StopBand> out;
     bool in = false;
@@ -107,10 +156,10 @@ std::vector<StopBand> stopBands(const QDesign& q, const std::vector<double>& gri
     for (std::size_t i = 0; i < grid.size(); ++i) {
         const bool below = mag[i] < thr;
         if (below && !in) {
-            lo = i == 0 ? grid[0] : edge(grid[i - 1], grid[i]);
+            lo = i == 0 ? grid[0] : edge(i);
             in = true;
         } else if (!below && in) {
-            out.push_back({toHz(lo, fs), toHz(edge(grid[i - 1], grid[i]), fs)});
+            out.push_back({toHz(lo, fs), toHz(edge(i), fs)});
             in = false;
         }
     }

@@ -66,6 +66,16 @@ TEST(Waterbed, BodeIntegralWithTheBandSingularitiesSubtracted) {
     }
     const WaterbedMetrics mt = designMetrics(QDesign::design(s));
     EXPECT_NEAR(mt.bodeNumeric, mt.bodeTheory, 1e-8 * std::max(1.0, mt.bodeTheory));
+    // Multi-Q and the eta cascade take the general path (oneMinusZmQ minus ln|A_1|).
+    DesignSpec multi = s;
+    multi.method = Method::MultiQ;
+    multi.m = 3;
+    const WaterbedMetrics mm = designMetrics(QDesign::design(multi));
+    EXPECT_NEAR(mm.bodeNumeric, mm.bodeTheory, 1e-8 * std::max(1.0, mm.bodeTheory));
+    DesignSpec eta = s;
+    eta.eta = 0.9;
+    const WaterbedMetrics me = designMetrics(QDesign::design(eta));
+    EXPECT_NEAR(me.bodeNumeric, me.bodeTheory, 1e-8 * std::max(1.0, me.bodeTheory));
     // Detuned (g < 1): nothing is subtracted, the same check holds.
     s.g = 0.8;
     const WaterbedMetrics mg = designMetrics(QDesign::design(s));
