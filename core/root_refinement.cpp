@@ -118,7 +118,7 @@ NewtonStep newtonStep(const std::vector<double>& a, cplx z) {
 
 }  // namespace
 
-CoefficientRoots aberthZRoots(const Polynomial& pIn) {
+CoefficientRoots aberthZRoots(const Polynomial& pIn, const std::vector<cplx>& starts) {
     Polynomial p = pIn;
     p.trim();
     const std::vector<double>& a = p.coeffs();
@@ -126,9 +126,13 @@ CoefficientRoots aberthZRoots(const Polynomial& pIn) {
     CoefficientRoots out;
     const double radius = std::pow(std::abs(a[d] / a[0]), 1.0 / static_cast<double>(d));
     std::vector<cplx>& z = out.roots;
-    for (std::size_t k = 0; k < d; ++k) {
-        z.push_back(std::polar(radius, (2.0 * std::numbers::pi * static_cast<double>(k) + 0.4) /
-                                           static_cast<double>(d)));
+    if (starts.size() == d) {
+        z = starts;
+    } else {
+        for (std::size_t k = 0; k < d; ++k) {
+            z.push_back(std::polar(radius, (2.0 * std::numbers::pi * static_cast<double>(k) + 0.4) /
+                                               static_cast<double>(d)));
+        }
     }
     std::vector<bool> done(d, false);
     std::vector<double> noise(d, 0.0);

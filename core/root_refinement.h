@@ -39,6 +39,7 @@ struct CoefficientRoots {
     int iterations = 0;  ///< sweeps used (at most 100)
 };
 /// @pre p has degree >= 1 after trimming and p[0] != 0 (leading z^-1 factors removed).
-CoefficientRoots aberthZRoots(const Polynomial& p);
+/// @param starts starting values (distinct, as many as the degree); empty: the circle.
+CoefficientRoots aberthZRoots(const Polynomial& p, const std::vector<cplx>& starts = {});
 
 }  // namespace waterbed
