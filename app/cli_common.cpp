@@ -283,6 +283,32 @@ void applyDesignOptions(const CommandLine& cl, DesignSpec& spec, std::vector<std
     }
 }
 
+void CommandLine::addArithOption() {
+    m_parser.addOption({"arith",
+                        "Target arithmetic of the DOB's filters: double, float32, q15, q23, q31 "
+                        "(16/24/32-bit fixed point, fraction length per section) or qM.N "
+                        "(M + N = 16, 24 or 32 bits, N fraction bits).",
+                        "ARITH"});
+}
+
+std::optional<ImplementationSpec> implementationOf(const CommandLine& cl, const DesignRun& run) {
+    const std::optional<ImplementationSpec> own =
+        run.project ? run.project->implementation : std::nullopt;
+    if (!cl.isSet(QStringLiteral("arith"))) {
+        return own;
+    }
+    ImplementationSpec s = parseArith(cl.value(QStringLiteral("arith")).trimmed().toStdString(),
+                                      own.value_or(ImplementationSpec{}), "--arith");
+    validate(s);
+    return s;
+}
+
+ImplementationReport implementationReport(const DesignRun& run, const ImplementationSpec& spec) {
+    const std::optional<TransferFunction> inverse =
+        run.built ? std::optional<TransferFunction>(run.built->loop.zmPhatInv) : std::nullopt;
+    return analyzeImplementation(run.design, inverse, spec);
+}
+
 DesignRun runDesign(const CommandLine& cl, bool requireProject) {
     DesignRun run;
     std::optional<Source> source = requireProject && !cl.loopOptions

@@ -37,6 +37,8 @@ public:
     /// --fs --m --band... --alpha | --width --beta --gain --eta --k --method --zero...
     void addDesignOptions();
     void addJsonOption();
+    /// --arith double | float32 | q15 | q23 | q31 | qM.N (issue 17, core/quantize.h)
+    void addArithOption();
     /// --out FILE (`-` or absent: standard output)
     void addOutOption(const QString& description);
     void addOption(const QCommandLineOption& option) { m_parser.addOption(option); }
@@ -100,6 +102,12 @@ struct DesignRun {
 };
 /// @throws InputError
 DesignRun runDesign(const CommandLine& cl, bool requireProject);
+
+/// The target arithmetic: --arith (over the project's other `implementation` fields), else the
+/// project's `implementation`, else nullopt. @throws InputError("--arith")
+std::optional<ImplementationSpec> implementationOf(const CommandLine& cl, const DesignRun& run);
+/// Quantizes the run's Q, 1 - z^-m Q and nominal inverse (core/quantize.h).
+ImplementationReport implementationReport(const DesignRun& run, const ImplementationSpec& spec);
 
 /// Writes `bytes` to `path` atomically (io/atomic_file.h), or to standard output for "" and "-".
 /// On any error the file is left as it was. @throws IoError whose message starts with `option`

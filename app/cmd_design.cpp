@@ -29,7 +29,8 @@ QJsonObject peak(const Peak& p, const std::string& field) {
             {"hz", io::finiteJson(p.hz, field + ".hz")}};
 }
 
-QJsonObject designJson(const DesignRun& run, const WaterbedMetrics& m) {
+QJsonObject designJson(const DesignRun& run, const WaterbedMetrics& m,
+                       const std::optional<ImplementationReport>& impl) {
     const QDesign& q = run.design;
     const DesignSpec& spec = q.spec();
     QJsonObject o;
@@ -75,13 +76,49 @@ QJsonObject designJson(const DesignRun& run, const WaterbedMetrics& m) {
     metrics["hasUnstableQZero"] = m.hasUnstableQZero;
     metrics["corollary6Bound"] = io::finiteJson(m.corollary6Bound, "metrics.corollary6Bound");
     o["metrics"] = metrics;
+    if (impl) {
+        o["implementation"] = io::implementationJson(*impl);
+    }
 
     QJsonArray warnings;
     for (const std::string& w : run.warnings) {
         warnings.append(QString::fromStdString(w));
     }
+    if (impl) {
+        for (const std::string& w : impl->warnings) {
+            warnings.append(QString::fromStdString(w));
+        }
+    }
     o["warnings"] = warnings;
     return o;
+}
+
+QString implementationText(const ImplementationReport& r) {
+    QString t = QStringLiteral("Implementation %1 (%2 sections): %3\n")
+                    .arg(QString::fromStdString(r.label),
+                         r.spec.structure == SectionStructure::Df1 ? QStringLiteral("DF1")
+                                                                   : QStringLiteral("DF2T"),
+                         r.stable ? QStringLiteral("every section stable")
+                                  : QStringLiteral("UNSTABLE section"));
+    for (const BandImplementation& b : r.bands) {
+        t += QStringLiteral("  %1 Hz: notch shift %2 Hz, attenuation %3 dB (double %4 dB)\n")
+                 .arg(fmtInput(b.hz), fmt(b.shiftHz), fmt(b.attenuationDb),
+                      fmt(b.referenceAttenuationDb));
+    }
+    for (const QuantizedFilter& f : r.filters) {
+        double radius = 0.0;
+        for (const QuantizedSection& s : f.sections) {
+            radius = std::max(radius, s.poleRadius);
+        }
+        t += QStringLiteral("  %1: %2 sections, max pole radius %3\n")
+                 .arg(QString::fromStdString(f.id))
+                 .arg(f.sections.size())
+                 .arg(fmt(radius));
+    }
+    for (const std::string& w : r.warnings) {
+        t += QStringLiteral("warning: %1\n").arg(QString::fromStdString(w));
+    }
+    return t;
 }
 
 QString designText(const DesignRun& run, const WaterbedMetrics& m) {
@@ -149,6 +186,7 @@ int runDesignCommand(const QStringList& args) {
     cl.addDesignOptions();
     addLoopOptions(cl, false);
     cl.addJsonOption();
+    cl.addArithOption();
     cl.addOutOption(QStringLiteral("Write the output to FILE instead of standard output."));
     if (const auto code = cl.parse(args)) {
         return *code;
@@ -156,11 +194,17 @@ int runDesignCommand(const QStringList& args) {
     return guarded(QStringLiteral("design"), [&] {
         const DesignRun run = runDesign(cl, false);
         const WaterbedMetrics m = designMetrics(run.design);
+        std::optional<ImplementationReport> impl;
+        if (const std::optional<ImplementationSpec> spec = implementationOf(cl, run)) {
+            impl = implementationReport(run, *spec);
+        }
         // The JSON form names every field that is not finite; build it for the summary too, so
         // the guard is the same for both outputs.
-        const QJsonObject json = designJson(run, m);
+        const QJsonObject json = designJson(run, m, impl);
         const QByteArray out =
-            cl.isSet(QStringLiteral("json")) ? jsonBytes(json) : designText(run, m).toUtf8();
+            cl.isSet(QStringLiteral("json"))
+                ? jsonBytes(json)
+                : (designText(run, m) + (impl ? implementationText(*impl) : QString())).toUtf8();
         saveProjectIfAsked(cl, run);
         writeOutput(cl.value(QStringLiteral("out")), out);
         return int{kOk};

@@ -22,6 +22,7 @@ add_library(waterbed_core STATIC
   measured_analysis.cpp
   tf_text.cpp
   number_scan.cpp
+  quantize.cpp
 )
 target_include_directories(waterbed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(waterbed_core PUBLIC Eigen3::Eigen)

@@ -91,6 +91,9 @@ TransferFunction TfSpec::buildUndelayed(const std::string& field, double fs, boo
 
 BuiltProject buildProject(const Project& p) {
     validate(p.design);
+    if (p.implementation) {
+        validate(*p.implementation);
+    }
     BuiltProject b;
     const double fs = p.design.fs;
     const TransferFunction plant = p.plant.build("plant", fs, false, &b.warnings);

@@ -12,6 +12,7 @@
 #include "core/frf.h"
 #include "core/loop_model.h"
 #include "core/plant.h"
+#include "core/quantize.h"
 
 namespace waterbed {
 
@@ -66,6 +67,9 @@ struct Project {
     DesignSpec design;  ///< design.fs is the project's sample rate
     /// A measured frequency response of the plant (core/frf.h), kept inline in the project.
     std::optional<MeasuredFrf> measuredPlant;
+    /// The target arithmetic of the DOB's filters (issue 17, core/quantize.h); JSON
+    /// `implementation`. Absent: none chosen (the figures are those of double).
+    std::optional<ImplementationSpec> implementation;
     friend bool operator==(const Project&, const Project&) = default;
 };
 

@@ -346,6 +346,49 @@ static inline float waterbed_sos_step_f(const float sos[][6], size_t sections,
 
 }  // namespace
 
+QJsonObject implementationJson(const ImplementationReport& r) {
+    const std::string p = "implementation";
+    QJsonObject o = implementationToJson(r.spec);
+    o["label"] = QString::fromStdString(r.label);
+    o["stable"] = r.stable;
+    QJsonArray bands;
+    for (std::size_t i = 0; i < r.bands.size(); ++i) {
+        const BandImplementation& b = r.bands[i];
+        const std::string f = p + ".bands[" + std::to_string(i) + "]";
+        bands.append(QJsonObject{
+            {"hz", finiteJson(b.hz, f + ".hz")},
+            {"referenceNotchHz", finiteJson(b.referenceNotchHz, f + ".referenceNotchHz")},
+            {"notchHz", finiteJson(b.notchHz, f + ".notchHz")},
+            {"shiftHz", finiteJson(b.shiftHz, f + ".shiftHz")},
+            {"referenceAttenuationDb",
+             finiteJson(b.referenceAttenuationDb, f + ".referenceAttenuationDb")},
+            {"attenuationDb", finiteJson(b.attenuationDb, f + ".attenuationDb")},
+            {"shortOfMargin", b.shortOfMargin}});
+    }
+    o["bands"] = bands;
+    QJsonObject filters;
+    for (const QuantizedFilter& q : r.filters) {
+        const std::string f = p + ".filters." + q.id;
+        QJsonArray secs;
+        for (std::size_t k = 0; k < q.sections.size(); ++k) {
+            const QuantizedSection& s = q.sections[k];
+            const std::string g = f + ".sections[" + std::to_string(k) + "]";
+            QJsonObject so{{"poleRadius", finiteJson(s.poleRadius, g + ".poleRadius")},
+                           {"referencePoleRadius",
+                            finiteJson(s.referencePoleRadius, g + ".referencePoleRadius")},
+                           {"stable", s.stable}};
+            if (r.spec.arithmetic == Arithmetic::Fixed) {
+                so["fractionLength"] = s.fractionLength;
+            }
+            secs.append(so);
+        }
+        filters[QString::fromStdString(q.id)] = QJsonObject{
+            {"stable", q.stable}, {"gain", finiteJson(q.gain, f + ".gain")}, {"sections", secs}};
+    }
+    o["filters"] = filters;
+    return o;
+}
+
 ExportFormat parseExportFormat(const QString& name, const std::string& field) {
     if (const auto f = fromName(kExportFormatNames, name.trimmed().toLower().toStdString())) {
         return *f;

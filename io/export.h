@@ -10,6 +10,7 @@
 /// Doubles are written with 17 significant digits, so they read back bit-identically.
 
 #include <QByteArray>
+#include <QJsonObject>
 #include <QString>
 #include <array>
 #include <optional>
@@ -19,6 +20,7 @@
 
 #include "core/design.h"
 #include "core/plant.h"
+#include "core/quantize.h"
 #include "io/names.h"
 
 namespace waterbed::io {
@@ -64,6 +66,11 @@ struct ExportBundle {
 ExportBundle makeExportBundle(const std::string& projectName, const QDesign& design,
                               const std::optional<NominalInverse>& inverse,
                               const std::vector<std::string>& warnings);
+
+/// The figures of a target-arithmetic analysis (`implementation` of `waterbed design --json`):
+/// label, stability, per band the notch shift and attenuation, per filter and section the pole
+/// radius, stability and fraction length. @throws NumericError naming a non-finite field
+QJsonObject implementationJson(const ImplementationReport& r);
 
 /// The file contents. @throws NumericError if a coefficient is not finite
 QByteArray renderExport(const ExportBundle& bundle, ExportFormat format);

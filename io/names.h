@@ -23,6 +23,12 @@ struct EnumName {
     const char* name;
 };
 
+inline constexpr EnumName<Arithmetic> kArithmeticNames[] = {
+    {Arithmetic::Double, "double"}, {Arithmetic::Float32, "float32"}, {Arithmetic::Fixed, "fixed"}};
+inline constexpr EnumName<Rounding> kRoundingNames[] = {{Rounding::Round, "round"},
+                                                        {Rounding::Floor, "floor"}};
+inline constexpr EnumName<SectionStructure> kSectionStructureNames[] = {
+    {SectionStructure::Df1, "df1"}, {SectionStructure::Df2t, "df2t"}};
 inline constexpr EnumName<Method> kMethodNames[] = {{Method::Direct, "direct"},
                                                     {Method::MultiQ, "multi"}};
 inline constexpr EnumName<FixedZero::Kind> kFixedZeroKindNames[] = {

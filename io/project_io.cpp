@@ -423,6 +423,43 @@ QJsonObject designToJson(const DesignSpec& d) {
     return o;
 }
 
+ImplementationSpec implementationFromJson(const QJsonValue& v, const std::string& path) {
+    ObjectReader r(v, path);
+    ImplementationSpec s;
+    s.arithmetic = r.choice("arithmetic", kArithmeticNames);
+    if (r.has("wordLength")) {
+        s.wordLength = r.integer("wordLength");
+    }
+    if (r.has("fractionLength")) {
+        s.fractionLength = r.integer("fractionLength");
+    }
+    if (r.has("rounding")) {
+        s.rounding = r.choice("rounding", kRoundingNames);
+    }
+    if (r.has("structure")) {
+        s.structure = r.choice("structure", kSectionStructureNames);
+    }
+    s.marginDb = r.number("marginDb", s.marginDb);
+    s.depthCapDb = r.number("depthCapDb", s.depthCapDb);
+    r.finish();
+    return s;
+}
+
+QJsonObject implementationToJson(const ImplementationSpec& s) {
+    const std::string p = "implementation";
+    QJsonObject o;
+    o["arithmetic"] = nameOf(kArithmeticNames, s.arithmetic);
+    o["wordLength"] = s.wordLength;
+    if (s.fractionLength) {
+        o["fractionLength"] = *s.fractionLength;
+    }
+    o["rounding"] = nameOf(kRoundingNames, s.rounding);
+    o["structure"] = nameOf(kSectionStructureNames, s.structure);
+    o["marginDb"] = num(s.marginDb, p + ".marginDb");
+    o["depthCapDb"] = num(s.depthCapDb, p + ".depthCapDb");
+    return o;
+}
+
 namespace {
 
 /// Structure and types only; the values are validateProjectDocument()'s job.
@@ -486,6 +523,9 @@ ProjectDocument parseUnchecked(const QByteArray& json, const QString& source) {
     }
     if (r.has("measuredPlant")) {
         p.measuredPlant = frfFromJson(r.value("measuredPlant"), "measuredPlant");
+    }
+    if (r.has("implementation")) {
+        p.implementation = implementationFromJson(r.value("implementation"), "implementation");
     }
     ProjectDocument d;
     if (r.has("simulation")) {
@@ -780,6 +820,9 @@ QJsonObject projectToJson(const Project& p) {
     o["design"] = designToJson(p.design);
     if (p.measuredPlant) {
         o["measuredPlant"] = frfToJson(*p.measuredPlant, "measuredPlant");
+    }
+    if (p.implementation) {
+        o["implementation"] = implementationToJson(*p.implementation);
     }
     return o;
 }

@@ -104,6 +104,10 @@ void saveProject(const Project& p, const QString& path);
 
 /// The "design" object of the project file, also used to echo a design in CLI output.
 QJsonObject designToJson(const DesignSpec& d);
+/// The "implementation" object (issue 17, core/quantize.h) <-> ImplementationSpec. Structure and
+/// types only; the ranges are waterbed::validate(ImplementationSpec)'s (run by buildProject).
+QJsonObject implementationToJson(const ImplementationSpec& s);
+ImplementationSpec implementationFromJson(const QJsonValue& v, const std::string& path);
 /// Structural parse of a "design" object; `path` is the JSON path of the object ("design").
 /// Does not range-check (see waterbed::validate).
 DesignSpec designFromJson(const QJsonObject& o, const std::string& path);

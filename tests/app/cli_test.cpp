@@ -135,6 +135,43 @@ TEST(Cli, DesignJsonHasTheKeysAndTheCoreNumbers) {
     EXPECT_TRUE(o["diophantineResidual"].isDouble());
 }
 
+/// Issue 17: alpha = 0.9995 at fs = 26.4 kHz is fine in double and short in 16 bits, and
+/// `design --json` says so before anything is exported.
+TEST(Cli, DesignJsonWarnsAboutTheTargetArithmetic) {
+    const QStringList base{"design", "--fs",   "26400", "--m",    "2",    "--band", "1000",
+                           "--band", "1100",   "--band", "1200",  "--band", "1300", "--band",
+                           "1400",   "--band", "1500",  "--alpha", "0.9995", "--json"};
+    const ProcessResult d = runWaterbed(base + QStringList{"--arith", "double"});
+    ASSERT_EQ(d.exitCode, 0) << d.err.toStdString();
+    const QJsonObject od = parseObject(d.out);
+    EXPECT_TRUE(od["warnings"].toArray().isEmpty());
+    EXPECT_EQ(od["implementation"].toObject()["label"].toString(), "double");
+    EXPECT_TRUE(od["implementation"].toObject()["stable"].toBool());
+
+    const ProcessResult q = runWaterbed(base + QStringList{"--arith", "q15"});
+    ASSERT_EQ(q.exitCode, 0) << q.err.toStdString();
+    const QJsonObject oq = parseObject(q.out);
+    const QJsonObject impl = oq["implementation"].toObject();
+    EXPECT_EQ(impl["label"].toString(), "Q16 auto");
+    EXPECT_EQ(impl["wordLength"].toInt(), 16);
+    const QJsonArray bands = impl["bands"].toArray();
+    ASSERT_EQ(bands.size(), 6);
+    bool anyShort = false;
+    for (const QJsonValue& b : bands) {
+        anyShort = anyShort || b.toObject()["shortOfMargin"].toBool();
+        EXPECT_TRUE(b.toObject().contains("shiftHz"));
+        EXPECT_TRUE(b.toObject().contains("attenuationDb"));
+    }
+    EXPECT_TRUE(anyShort || !impl["stable"].toBool());
+    ASSERT_FALSE(oq["warnings"].toArray().isEmpty());
+    EXPECT_TRUE(oq["warnings"].toArray()[0].toString().startsWith("implementation Q16 auto"));
+    const QJsonArray secs =
+        impl["filters"].toObject()["q"].toObject()["sections"].toArray();
+    ASSERT_EQ(secs.size(), 6);
+    EXPECT_EQ(secs[0].toObject()["fractionLength"].toInt(), 14);  // |a1| < 2: Q2.14
+    EXPECT_GT(secs[0].toObject()["poleRadius"].toDouble(), 0.999);
+}
+
 TEST(Cli, CommandLineOverridesTheProject) {
     const QJsonObject o =
         parseObject(runWaterbed({"design", "--preset", "wafer-stage", "--alpha", "0.95", "--band",
@@ -298,6 +335,12 @@ TEST_F(CliBadInput, BandsAndDelay) {
     design({"--m", "-1"}, "design.m");
     design({"--m", "21"}, "design.m");
     design({"--m", "2.5"}, "--m");
+}
+
+TEST_F(CliBadInput, Arithmetic) {
+    design({"--arith", "q3.14"}, "--arith");
+    design({"--arith", "float"}, "--arith");
+    design({"--arith", "q1.15"}, "implementation.fractionLength");
 }
 
 TEST_F(CliBadInput, WordsAndSources) {

@@ -21,6 +21,7 @@ add_executable(core_tests
   tf_text_test.cpp
   number_scan_test.cpp
   hdd_servo_test.cpp
+  quantize_test.cpp
 )
 target_link_libraries(core_tests PRIVATE waterbed_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

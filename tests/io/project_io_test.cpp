@@ -78,6 +78,39 @@ TEST(ProjectIo, EveryPresetRoundTripsExactly) {
     }
 }
 
+TEST(ProjectIo, ImplementationSectionRoundTripsAndIsValidatedByName) {
+    Project p = preset("wafer-stage");
+    ImplementationSpec s;
+    s.arithmetic = Arithmetic::Fixed;
+    s.wordLength = 24;
+    s.fractionLength = 21;
+    s.rounding = Rounding::Floor;
+    s.structure = SectionStructure::Df1;
+    s.marginDb = 3.5;
+    p.implementation = s;
+    EXPECT_EQ(parseProject(serializeProject(p)), p);
+    p.implementation->fractionLength.reset();  // automatic: the key is absent
+    EXPECT_EQ(parseProject(serializeProject(p)), p);
+    EXPECT_FALSE(projectToJson(p)["implementation"].toObject().contains("fractionLength"));
+
+    auto setImpl = [](const QString& key, const QJsonValue& v) {
+        return [key, v](QJsonObject& o) {
+            QJsonObject i{{"arithmetic", "fixed"}};
+            i[key] = v;
+            o["implementation"] = i;
+        };
+    };
+    expectRefused(setImpl("wordLength", 20), "implementation.wordLength", {"16, 24 or 32"});
+    expectRefused(setImpl("fractionLength", 16), "implementation.fractionLength", {"0 .. 15"});
+    expectRefused(setImpl("rounding", "nearest"), "implementation.rounding", {"\"floor\""});
+    expectRefused(setImpl("structure", "df2"), "implementation.structure", {"\"df2t\""});
+    expectRefused(setImpl("marginDb", -1), "implementation.marginDb", {"(0, 100]"});
+    expectRefused(setImpl("depthCapDb", 1000), "implementation.depthCapDb");
+    expectRefused(setImpl("bits", 16), "implementation.bits", {"unknown key"});
+    expectRefused([](QJsonObject& o) { o["implementation"] = QJsonObject{{"arithmetic", "int"}}; },
+                  "implementation.arithmetic", {"\"float32\""});
+}
+
 TEST(ProjectIo, DocumentedExampleIsTheWaferStagePreset) {
     // docs/project-format.md shows the wafer-stage project; keep the document true.
     const QString doc = QString::fromUtf8(
