@@ -138,9 +138,9 @@ TEST(Cli, DesignJsonHasTheKeysAndTheCoreNumbers) {
 /// Issue 17: alpha = 0.9995 at fs = 26.4 kHz is fine in double and short in 16 bits, and
 /// `design --json` says so before anything is exported.
 TEST(Cli, DesignJsonWarnsAboutTheTargetArithmetic) {
-    const QStringList base{"design", "--fs",   "26400", "--m",    "2",    "--band", "1000",
-                           "--band", "1100",   "--band", "1200",  "--band", "1300", "--band",
-                           "1400",   "--band", "1500",  "--alpha", "0.9995", "--json"};
+    const QStringList base{"design", "--fs",   "26400",  "--m",     "2",      "--band", "1000",
+                           "--band", "1100",   "--band", "1200",    "--band", "1300",   "--band",
+                           "1400",   "--band", "1500",   "--alpha", "0.9995", "--json"};
     const ProcessResult d = runWaterbed(base + QStringList{"--arith", "double"});
     ASSERT_EQ(d.exitCode, 0) << d.err.toStdString();
     const QJsonObject od = parseObject(d.out);
@@ -165,8 +165,7 @@ TEST(Cli, DesignJsonWarnsAboutTheTargetArithmetic) {
     EXPECT_TRUE(anyShort || !impl["stable"].toBool());
     ASSERT_FALSE(oq["warnings"].toArray().isEmpty());
     EXPECT_TRUE(oq["warnings"].toArray()[0].toString().startsWith("implementation Q16 auto"));
-    const QJsonArray secs =
-        impl["filters"].toObject()["q"].toObject()["sections"].toArray();
+    const QJsonArray secs = impl["filters"].toObject()["q"].toObject()["sections"].toArray();
     ASSERT_EQ(secs.size(), 6);
     EXPECT_EQ(secs[0].toObject()["fractionLength"].toInt(), 14);  // |a1| < 2: Q2.14
     EXPECT_GT(secs[0].toObject()["poleRadius"].toDouble(), 0.999);

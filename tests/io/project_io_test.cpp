@@ -107,8 +107,11 @@ TEST(ProjectIo, ImplementationSectionRoundTripsAndIsValidatedByName) {
     expectRefused(setImpl("marginDb", -1), "implementation.marginDb", {"(0, 100]"});
     expectRefused(setImpl("depthCapDb", 1000), "implementation.depthCapDb");
     expectRefused(setImpl("bits", 16), "implementation.bits", {"unknown key"});
-    expectRefused([](QJsonObject& o) { o["implementation"] = QJsonObject{{"arithmetic", "int"}}; },
-                  "implementation.arithmetic", {"\"float32\""});
+    expectRefused(
+        [](QJsonObject& o) {
+            o["implementation"] = QJsonObject{{"arithmetic", "int"}};
+        },
+        "implementation.arithmetic", {"\"float32\""});
 }
 
 TEST(ProjectIo, DocumentedExampleIsTheWaferStagePreset) {
