@@ -17,6 +17,7 @@ int runExport(const QStringList& args) {
     cl.addSourceOptions();
     cl.addDesignOptions();
     cl.addOption({"format", "json | csv | matlab | python | c", "FORMAT"});
+    cl.addArithOption();
     cl.addOutOption(QStringLiteral("File to write (required; written atomically)."));
     if (const auto code = cl.parse(args)) {
         return *code;
@@ -35,8 +36,10 @@ int runExport(const QStringList& args) {
         const std::optional<NominalInverse> inverse =
             run.built ? std::optional<NominalInverse>(run.built->inverse) : std::nullopt;
         const std::string name = run.project ? run.project->name : std::string();
-        const io::ExportBundle bundle =
-            io::makeExportBundle(name, run.design, inverse, run.warnings);
+        io::ExportBundle bundle = io::makeExportBundle(name, run.design, inverse, run.warnings);
+        if (cl.isSet(QStringLiteral("arith"))) {
+            io::quantizeBundle(bundle, implementationReport(run, *implementationOf(cl, run)));
+        }
         if (out == QLatin1String("-")) {
             writeOutput(out, io::renderExport(bundle, format));
         } else {

@@ -342,4 +342,50 @@ ImplementationReport analyzeImplementation(const QDesign& design,
     return r;
 }
 
+FixedDob::FixedDob(QuantizedFilter q, QuantizedFilter inverse, int delay)
+    : m_f{std::move(q), std::move(inverse)}, m_delay(delay) {
+    for (int i = 0; i < 2; ++i) {
+        m_s[i].assign(m_f[i].sections.size(), {0.0, 0.0});
+    }
+    m_uHist.assign(static_cast<std::size_t>(std::max(delay, 1)), 0.0);
+    m_peaks.assign(m_f[0].sections.size() + m_f[1].sections.size(), 0.0);
+}
+
+double FixedDob::cascade(int which, double x) {
+    const std::size_t offset = which == 0 ? 0 : m_f[0].sections.size();
+    const std::vector<QuantizedSection>& secs = m_f[which].sections;
+    for (std::size_t k = 0; k < secs.size(); ++k) {
+        const SosRow& r = secs[k].row;
+        std::array<double, 2>& s = m_s[which][k];
+        double y = r[0] * x + s[0];
+        s[0] = r[1] * x - r[4] * y + s[1];
+        s[1] = r[2] * x - r[5] * y;
+        if (m_inject.filter == which && m_inject.k == k) {
+            s[0] += m_inject.v;
+            m_inject.filter = -1;
+        }
+        m_peaks[offset + k] = std::max(
+            {m_peaks[offset + k], std::abs(x), std::abs(y), std::abs(s[0]), std::abs(s[1])});
+        x = y;
+    }
+    return m_f[which].gain * x;
+}
+
+double FixedDob::step(double y, double uc) {
+    const double invY = cascade(1, y);
+    const std::size_t m = static_cast<std::size_t>(m_delay);
+    const double dr = m == 0 ? invY - (uc - m_dHat) : invY - m_uHist[m - 1];
+    m_dHat = cascade(0, dr);
+    double u = uc - m_dHat;
+    if (m_inject.filter == 2) {
+        u += m_inject.v;
+        m_inject.filter = -1;
+    }
+    for (std::size_t i = m_uHist.size() - 1; i > 0; --i) {
+        m_uHist[i] = m_uHist[i - 1];
+    }
+    m_uHist[0] = u;
+    return u;
+}
+
 }  // namespace waterbed

@@ -109,4 +109,37 @@ ImplementationReport analyzeImplementation(const QDesign& design,
                                            const std::optional<TransferFunction>& zmPhatInv,
                                            const ImplementationSpec& spec);
 
+/// The fixed (non-adaptive) DOB of O Fig. 1 on realised filters, in double: d_r = z^-m Phat^-1 y
+/// - z^-m u (m = 0: the controller part of u and the previous d_hat, as the simulator does),
+/// d_hat = Q d_r, u = u_c - d_hat. Sections in direct form II transposed, each filter's gain after
+/// its cascade: the reference the exported C (io/export.h) is tested against.
+class FixedDob {
+public:
+    FixedDob(QuantizedFilter q, QuantizedFilter inverse, int delay);
+    /// The plant input u for the measured y and the controller output uc; advances the state.
+    double step(double y, double uc);
+    double dHat() const { return m_dHat; }
+    /// Adds `v` to the first state of section k of Q (filter 0) or of the inverse (filter 1), or
+    /// to u (filter 2), at the next step: the round-off injection of an error analysis (every
+    /// rounding of a DF2T section enters its first state, directly or one sample later).
+    void inject(int filter, std::size_t k, double v) { m_inject = {filter, k, v}; }
+    /// Largest |x|, |y| or |state| seen at each section so far (Q's, then the inverse's).
+    const std::vector<double>& peaks() const { return m_peaks; }
+
+private:
+    double cascade(int which, double x);
+    struct Injection {
+        int filter = -1;
+        std::size_t k = 0;
+        double v = 0.0;
+    };
+    QuantizedFilter m_f[2];
+    std::vector<std::array<double, 2>> m_s[2];
+    std::vector<double> m_uHist;
+    std::vector<double> m_peaks;
+    int m_delay = 0;
+    double m_dHat = 0.0;
+    Injection m_inject;
+};
+
 }  // namespace waterbed

@@ -90,7 +90,8 @@ ExportFilter filterFrom(std::string id, std::string snake, std::string matlab,
             std::move(description),
             trimmed(sos.numerator()),
             trimmed(sos.denominator()),
-            sos.rows()};
+            sos.rows(),
+            std::nullopt};
 }
 
 void checkBundle(const ExportBundle& b) {
@@ -262,6 +263,127 @@ QByteArray renderPython(const ExportBundle& b) {
     return QByteArray::fromStdString(s);
 }
 
+const ExportFilter* findFilter(const ExportBundle& b, const std::string& id) {
+    for (const ExportFilter& f : b.filters) {
+        if (f.id == id) {
+            return &f;
+        }
+    }
+    return nullptr;
+}
+
+/// One realised filter as `static const T name_sec[N][5]` ({b0, b1, b2, a1, a2}) and its gain.
+std::string cDobFilter(const QuantizedFilter& q, const std::string& name, bool isFloat) {
+    const auto lit = [isFloat](double v) { return isFloat ? cFloat(v) : cDouble(v); };
+    const char* t = isFloat ? "float" : "double";
+    std::string s = "#define " + name + "_SECTIONS " +
+                    std::to_string(std::max<std::size_t>(q.sections.size(), 1)) + "\n";
+    s += std::string("static const ") + t + " " + name + "_sec[" +
+         std::to_string(std::max<std::size_t>(q.sections.size(), 1)) + "][5] = {\n";
+    for (const QuantizedSection& sec : q.sections) {
+        s += "    {" + lit(sec.row[0]) + ", " + lit(sec.row[1]) + ", " + lit(sec.row[2]) + ", " +
+             lit(sec.row[4]) + ", " + lit(sec.row[5]) + "},\n";
+    }
+    if (q.sections.empty()) {
+        s += "    {" + lit(1.0) + ", " + lit(0.0) + ", " + lit(0.0) + ", " + lit(0.0) + ", " +
+             lit(0.0) + "},\n";
+    }
+    s += "};\n";
+    s += std::string("static const ") + t + " " + name + "_gain = " + lit(q.gain) + ";\n";
+    return s;
+}
+
+/// The reference implementation of one DOB step (O Fig. 1 / 7) in double or float.
+std::string cDobStep(const ExportBundle& b) {
+    const ExportFilter* q = findFilter(b, "q");
+    const ExportFilter* inv = findFilter(b, "nominalInverse");
+    if (!b.implementation || b.implementation->arithmetic == Arithmetic::Fixed || !q || !inv ||
+        !q->quantized || !inv->quantized) {
+        return {};
+    }
+    const bool isFloat = b.implementation->arithmetic == Arithmetic::Float32;
+    std::string t = isFloat ? "float" : "double";
+    std::string s = "\n/* ---- Reference implementation of one DOB step (O Fig. 1 / 7), in " + t +
+                    " ----\n"
+                    " * d_r = z^-m Phat^-1 y - z^-m u, d_hat = Q d_r, u = u_c - d_hat (for m = 0: "
+                    "d_r = Phat^-1 y - (u_c - d_hat(k-1))).\n"
+                    " * Each filter is a cascade of direct form II transposed sections {b0, b1, "
+                    "b2, a1, a2} (a0 = 1)\n"
+                    " * followed by its output gain. State in a struct, no allocation, no libm. "
+                    "*/\n";
+    s += "#define WATERBED_DOB_DELAY " + std::to_string(b.dobDelay) + "\n";
+    s += cDobFilter(*q->quantized, "waterbed_dob_q", isFloat);
+    s += cDobFilter(*inv->quantized, "waterbed_dob_inv", isFloat);
+    std::string body = R"(
+typedef struct {
+    T q[waterbed_dob_q_SECTIONS][2];
+    T inv[waterbed_dob_inv_SECTIONS][2];
+    T u_hist[WATERBED_DOB_DELAY > 0 ? WATERBED_DOB_DELAY : 1];
+    T dhat;
+} waterbed_dob_state;
+
+static inline void waterbed_dob_init(waterbed_dob_state *s)
+{
+    size_t i;
+    for (i = 0; i < waterbed_dob_q_SECTIONS; ++i) {
+        s->q[i][0] = s->q[i][1] = (T)0;
+    }
+    for (i = 0; i < waterbed_dob_inv_SECTIONS; ++i) {
+        s->inv[i][0] = s->inv[i][1] = (T)0;
+    }
+    for (i = 0; i < (WATERBED_DOB_DELAY > 0 ? WATERBED_DOB_DELAY : 1); ++i) {
+        s->u_hist[i] = (T)0;
+    }
+    s->dhat = (T)0;
+}
+
+static inline T waterbed_dob_cascade(const T sec[][5], size_t n, T gain, T st[][2], T x)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        const T y = sec[i][0] * x + st[i][0];
+        st[i][0] = sec[i][1] * x - sec[i][3] * y + st[i][1];
+        st[i][1] = sec[i][2] * x - sec[i][4] * y;
+        x = y;
+    }
+    return gain * x;
+}
+
+/* One sample: y the measured output, uc the baseline controller's output. Returns the plant
+ * input u = uc - d_hat; s->dhat holds d_hat. */
+static inline T waterbed_dob_step(waterbed_dob_state *s, T y, T uc)
+{
+    const T inv_y = waterbed_dob_cascade(waterbed_dob_inv_sec, waterbed_dob_inv_SECTIONS,
+                                         waterbed_dob_inv_gain, s->inv, y);
+    T dr, u;
+    size_t i;
+    if (WATERBED_DOB_DELAY == 0) {
+        dr = inv_y - (uc - s->dhat);
+    } else {
+        dr = inv_y - s->u_hist[(WATERBED_DOB_DELAY > 0 ? WATERBED_DOB_DELAY : 1) - 1];
+    }
+    s->dhat = waterbed_dob_cascade(waterbed_dob_q_sec, waterbed_dob_q_SECTIONS,
+                                   waterbed_dob_q_gain, s->q, dr);
+    u = uc - s->dhat;
+    for (i = (WATERBED_DOB_DELAY > 0 ? WATERBED_DOB_DELAY : 1) - 1; i > 0; --i) {
+        s->u_hist[i] = s->u_hist[i - 1];
+    }
+    s->u_hist[0] = u;
+    return u;
+}
+)";
+    std::string out;
+    for (std::size_t i = 0; i < body.size(); ++i) {
+        if (body[i] == 'T' && (i == 0 || !std::isalnum(static_cast<unsigned char>(body[i - 1]))) &&
+            (i + 1 == body.size() || !std::isalnum(static_cast<unsigned char>(body[i + 1])))) {
+            out += t;
+        } else {
+            out += body[i];
+        }
+    }
+    return s + out;
+}
+
 QByteArray renderC(const ExportBundle& b) {
     std::string s = "/*\n" + headerComment(b, " * ") + " */\n";
     s += "#ifndef WATERBED_EXPORT_H\n#define WATERBED_EXPORT_H\n\n#include <stddef.h>\n\n";
@@ -338,13 +460,59 @@ static inline float waterbed_sos_step_f(const float sos[][6], size_t sections,
     }
     return x;
 }
-
-#endif /* WATERBED_EXPORT_H */
 )";
+    s += cDobStep(b);
+    s += "\n#endif /* WATERBED_EXPORT_H */\n";
     return QByteArray::fromStdString(s);
 }
 
 }  // namespace
+
+namespace {
+
+/// The quantized filter's rows with its output gain folded into the first row's b's.
+std::vector<SosRow> foldedRows(const QuantizedFilter& q) {
+    std::vector<SosRow> rows;
+    for (const QuantizedSection& s : q.sections) {
+        rows.push_back(s.row);
+    }
+    if (rows.empty()) {
+        rows.push_back({q.gain, 0.0, 0.0, 1.0, 0.0, 0.0});
+    } else {
+        for (std::size_t c = 0; c < 3; ++c) {
+            rows.front()[c] *= q.gain;
+        }
+    }
+    return rows;
+}
+
+Sos sosOfRows(const std::vector<SosRow>& rows) {
+    std::vector<Biquad> secs;
+    for (const SosRow& r : rows) {
+        secs.push_back({r[0], r[1], r[2], r[3], r[4], r[5]});
+    }
+    return Sos(1.0, std::move(secs));
+}
+
+}  // namespace
+
+void quantizeBundle(ExportBundle& b, const ImplementationReport& report) {
+    b.implementation = report.spec;
+    for (ExportFilter& f : b.filters) {
+        const auto it = std::find_if(report.filters.begin(), report.filters.end(),
+                                     [&f](const QuantizedFilter& q) { return q.id == f.id; });
+        f.quantized =
+            it != report.filters.end() ? *it : quantizeSos(sosOfRows(f.sos), report.spec, f.id);
+        f.sos = foldedRows(*f.quantized);
+        const Sos realised = sosOfRows(f.sos);
+        f.num = trimmed(realised.numerator());
+        f.den = trimmed(realised.denominator());
+    }
+    b.parameters.emplace_back("arithmetic", arithmeticLabel(report.spec) +
+                                                " (coefficients quantized; sos rows as realised, "
+                                                "output gain folded into the first row)");
+    b.warnings.insert(b.warnings.end(), report.warnings.begin(), report.warnings.end());
+}
 
 QJsonObject implementationJson(const ImplementationReport& r) {
     const std::string p = "implementation";
@@ -434,6 +602,7 @@ ExportBundle makeExportBundle(const std::string& projectName, const QDesign& des
     }
     param("fixedZeros", zeros.empty() ? "none" : zeros);
     param("diophantineResidual", exact(design.diophantineResidual()));
+    b.dobDelay = inverse && !inverse->delayIncluded ? inverse->m : d.m;
 
     b.filters.push_back(
         filterFrom("q", "q", "Q", "Q(z^-1), the DOB Q filter (g and eta included)", design.qSos()));

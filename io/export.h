@@ -49,6 +49,9 @@ struct ExportFilter {
     std::string description;  ///< what it is, with the equation it comes from
     Polynomial num, den;      ///< expanded, ascending in z^-1
     std::vector<SosRow> sos;  ///< the accurate realization
+    /// Set by quantizeBundle: the sections as the target holds them (sos, num and den are then
+    /// the quantized filter's, its output gain folded into the first row).
+    std::optional<QuantizedFilter> quantized;
 };
 
 /// Everything one export file holds.
@@ -59,6 +62,10 @@ struct ExportBundle {
     std::vector<std::pair<std::string, std::string>> parameters;
     std::vector<ExportFilter> filters;
     std::vector<std::string> warnings;
+    /// The delay m of d_r = z^-m Phat^-1 y - z^-m u (the simulator's inverse delay).
+    int dobDelay = 0;
+    /// Set by quantizeBundle: the target arithmetic of every filter.
+    std::optional<ImplementationSpec> implementation;
 };
 
 /// Collects the filters: Q, K (direct method; the multi-Q K of O eq. (14) is IIR and is not
@@ -66,6 +73,10 @@ struct ExportBundle {
 ExportBundle makeExportBundle(const std::string& projectName, const QDesign& design,
                               const std::optional<NominalInverse>& inverse,
                               const std::vector<std::string>& warnings);
+
+/// Replaces every filter's coefficients by the quantized ones of `report` (K, which the report
+/// does not hold, is quantized from its rows with the same spec) and adds the report's warnings.
+void quantizeBundle(ExportBundle& bundle, const ImplementationReport& report);
 
 /// The figures of a target-arithmetic analysis (`implementation` of `waterbed design --json`):
 /// label, stability, per band the notch shift and attenuation, per filter and section the pole

@@ -7,6 +7,7 @@ set(WATERBED_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3 with NumPy an
 add_executable(io_tests
   project_io_test.cpp
   export_test.cpp
+  export_dob_test.cpp
   sim_csv_test.cpp
   number_text_test.cpp
   json_text_test.cpp

@@ -1,0 +1,263 @@
+// The C reference implementation of one DOB step (io/export.h, issue 17), compiled with
+// -std=c99 -Wall -Wextra -Werror -pedantic by gcc and clang, closed around the wafer-stage plant
+// for 1e5 samples of a tone + noise, against the core's FixedDob in the same loop.
+#include <gtest/gtest.h>
+
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/presets.h"
+#include "core/project.h"
+#include "core/quantize.h"
+#include "core/sim/lti_filter.h"
+#include "io/export.h"
+#include "io/number_text.h"
+#include "test_util.h"
+
+namespace waterbed::io {
+namespace {
+
+constexpr int kSamples = 100000;
+
+struct Loop {
+    sim::LtiCoeffs plant, ctrl;
+    std::vector<double> d;  ///< output disturbance: 100 Hz tone + Gaussian noise
+};
+
+Loop waferLoop(const BuiltProject& b) {
+    Loop l;
+    l.plant = sim::LtiCoeffs::fromTransferFunction(b.loop.plant, "plant");
+    l.ctrl = sim::LtiCoeffs::fromTransferFunction(b.loop.controller, "controller");
+    std::mt19937_64 rng(17);
+    std::normal_distribution<double> n(0.0, 0.1);
+    for (int k = 0; k < kSamples; ++k) {
+        l.d.push_back(std::sin(2.0 * 3.14159265358979323846 * 100.0 * k / 2500.0) + n(rng));
+    }
+    return l;
+}
+
+/// y of the loop with the core's FixedDob; `inject` (optional) puts an impulse into the DOB.
+std::vector<double> coreRun(const Loop& l, FixedDob dob, int injectFilter = -1,
+                            std::size_t injectK = 0, std::vector<double>* peaks = nullptr,
+                            double* maxU = nullptr) {
+    sim::Df2tFilter plant(l.plant), ctrl(l.ctrl);
+    std::vector<double> ys;
+    for (int k = 0; k < kSamples; ++k) {
+        if (k == 10 && injectFilter >= 0) {
+            dob.inject(injectFilter, injectK, 1.0);
+        }
+        const double y = plant.peek() + l.d[static_cast<std::size_t>(k)];
+        const double uc = ctrl.step(-y);
+        const double u = dob.step(y, uc);
+        plant.step(u);
+        ys.push_back(y);
+        if (maxU) {
+            *maxU = std::max({*maxU, std::abs(u), std::abs(uc), std::abs(dob.dHat())});
+        }
+    }
+    if (peaks) {
+        *peaks = dob.peaks();
+    }
+    return ys;
+}
+
+std::string cArray(const std::vector<double>& v) {
+    std::string s = "{";
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        s += (i ? ", " : "") + shortestDouble(v[i]);
+    }
+    return s + "}";
+}
+
+/// The C driver: the same loop (plant and controller DF2T in double as sim::Df2tFilter), the
+/// DOB in the header's arithmetic; reads d from stdin, prints y.
+std::string driver(const Loop& l, const char* t) {
+    const std::string n = std::to_string(l.plant.b.size());
+    const std::string nc = std::to_string(l.ctrl.b.size());
+    return "#include <stdio.h>\n#include \"dob.h\"\n"
+           "static const double pb[" +
+           n + "] = " + cArray(l.plant.b) + ";\n" + "static const double pa[" + n +
+           "] = " + cArray(l.plant.a) + ";\n" + "static const double cb[" + nc +
+           "] = " + cArray(l.ctrl.b) + ";\n" + "static const double ca[" + nc +
+           "] = " + cArray(l.ctrl.a) + ";\n" +
+           R"(static double df2t(const double *b, const double *a, double *s, size_t n, double x)
+{
+    const double y = b[0] * x + s[0];
+    size_t i;
+    for (i = 0; i + 1 < n; ++i) {
+        s[i] = s[i + 1] + b[i + 1] * x - a[i + 1] * y;
+    }
+    return y;
+}
+int main(void)
+{
+    double sp[)" +
+           n + "] = {0}, sc[" + nc + R"(] = {0}, d;
+    waterbed_dob_state dob;
+    waterbed_dob_init(&dob);
+    while (scanf("%lf", &d) == 1) {
+        const double y = sp[0] + d;
+        const double uc = df2t(cb, ca, sc, )" +
+           nc + R"(, -y);
+        const double u = (double)waterbed_dob_step(&dob, ()" +
+           t + R"()y, ()" + t + R"()uc);
+        df2t(pb, pa, sp, )" +
+           n + R"(, u);
+        printf("%.17g\n", y);
+    }
+    return 0;
+}
+)";
+}
+
+struct CRun {
+    std::vector<double> y;
+    bool ok = false;
+};
+
+CRun compileAndRun(const QString& cc, const QTemporaryDir& dir, const Loop& l) {
+    const QString exe = dir.filePath("dob_" + QFileInfo(cc).fileName());
+    const test::ProcessResult c =
+        test::runProgram(cc, {"-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O1", "-o",
+                              exe, dir.filePath("main.c")});
+    EXPECT_EQ(c.exitCode, 0) << cc.toStdString() << ": " << c.err.toStdString();
+    if (c.exitCode != 0) {
+        return {};
+    }
+    QProcess p;
+    p.start(exe, {});
+    p.waitForStarted();
+    QByteArray in;
+    for (double v : l.d) {
+        in += QByteArray::fromStdString(shortestDouble(v)) + "\n";
+    }
+    p.write(in);
+    p.closeWriteChannel();
+    p.waitForFinished(60000);
+    CRun r;
+    for (const QByteArray& line : p.readAllStandardOutput().split('\n')) {
+        if (!line.isEmpty()) {
+            r.y.push_back(line.toDouble());
+        }
+    }
+    r.ok = r.y.size() == l.d.size();
+    return r;
+}
+
+QStringList compilers() {
+    QStringList c{QStringLiteral(WATERBED_TEST_CC)};
+    const QString clang = QStandardPaths::findExecutable("clang");
+    if (!clang.isEmpty()) {
+        c << clang;
+    }
+    return c;
+}
+
+double maxAbs(const std::vector<double>& v) {
+    double m = 0.0;
+    for (double x : v) {
+        m = std::max(m, std::abs(x));
+    }
+    return m;
+}
+
+double maxDiff(const std::vector<double>& a, const std::vector<double>& b) {
+    double m = 0.0;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+        m = std::max(m, std::abs(a[i] - b[i]));
+    }
+    return m;
+}
+
+struct DobCase {
+    BuiltProject built = buildProject(preset("wafer-stage"));
+    Loop loop = waferLoop(built);
+    QTemporaryDir dir;
+    ImplementationReport report;
+    FixedDob dob{QuantizedFilter{}, QuantizedFilter{}, 0};
+
+    explicit DobCase(const std::string& arith) {
+        const ImplementationSpec s = parseArith(arith, ImplementationSpec{}, "--arith");
+        report = analyzeImplementation(built.loop.q, built.loop.zmPhatInv, s);
+        ExportBundle b = makeExportBundle("wafer-stage", built.loop.q, built.inverse, {});
+        quantizeBundle(b, report);
+        EXPECT_TRUE(test::writeFile(dir.filePath("dob.h"), renderExport(b, ExportFormat::C)));
+        EXPECT_TRUE(test::writeFile(
+            dir.filePath("main.c"),
+            QByteArray::fromStdString(driver(loop, arith == "double" ? "double" : "float"))));
+        dob = FixedDob(report.filters[0], report.filters[2], b.dobDelay);
+    }
+};
+
+}  // namespace
+
+TEST(ExportDob, DoubleCAgreesWithTheCoreLoop) {
+    DobCase s("double");
+    const std::vector<double> ref = coreRun(s.loop, s.dob);
+    // The loop is the DOB's: the 100 Hz tone (RMS 0.707 of d's 0.714) is gone from y's tail.
+    double yy = 0.0, dd = 0.0;
+    for (std::size_t i = kSamples / 2; i < ref.size(); ++i) {
+        yy += ref[i] * ref[i];
+        dd += s.loop.d[i] * s.loop.d[i];
+    }
+    EXPECT_LT(yy, 0.1 * dd);
+    for (const QString& cc : compilers()) {
+        SCOPED_TRACE(cc.toStdString());
+        const CRun r = compileAndRun(cc, s.dir, s.loop);
+        ASSERT_TRUE(r.ok);
+        EXPECT_LE(maxDiff(r.y, ref), 1e-9 * maxAbs(ref));
+    }
+}
+
+/// float32: every rounding of a DF2T section enters its first state (directly or a sample
+/// later), at most 8 roundings of terms no larger than (1 + max|coef|) M_k per sample, M_k the
+/// largest |x|, |y|, |state| of the section; the input and output conversions and the gain enter
+/// u (at most 8 roundings of terms up to max |u|, |u_c|, |d_hat|). First order, |y_float -
+/// y_double| <= sum_k e_k ||h_k||_1 with e_k = 8 2^-24 (1 + c_k) M_k and h_k the response of y to a
+/// unit injection at that point (measured on the core's loop).
+TEST(ExportDob, Float32CIsWithinTheRoundOffBound) {
+    DobCase s("float32");
+    std::vector<double> peaks;
+    double maxU = 0.0;
+    const std::vector<double> ref = coreRun(s.loop, s.dob, -1, 0, &peaks, &maxU);
+    const double eps = std::ldexp(1.0, -24);
+    double bound = 0.0;
+    std::size_t idx = 0;
+    for (int f = 0; f < 2; ++f) {
+        const QuantizedFilter& q = s.report.filters[f == 0 ? 0 : 2];
+        for (std::size_t k = 0; k < q.sections.size(); ++k, ++idx) {
+            double c = 0.0;
+            for (double v : q.sections[k].row) {
+                c = std::max(c, std::abs(v));
+            }
+            const std::vector<double> hit = coreRun(s.loop, s.dob, f, k);
+            double l1 = 0.0;
+            for (std::size_t i = 0; i < hit.size(); ++i) {
+                l1 += std::abs(hit[i] - ref[i]);
+            }
+            bound += 8.0 * eps * (1.0 + c) * peaks[idx] * l1;
+        }
+    }
+    const std::vector<double> hitU = coreRun(s.loop, s.dob, 2, 0);
+    double l1u = 0.0;
+    for (std::size_t i = 0; i < hitU.size(); ++i) {
+        l1u += std::abs(hitU[i] - ref[i]);
+    }
+    bound += 8.0 * eps * maxU * l1u;  // u - d_hat, the gains, the float <-> double conversions
+    for (const QString& cc : compilers()) {
+        SCOPED_TRACE(cc.toStdString());
+        const CRun r = compileAndRun(cc, s.dir, s.loop);
+        ASSERT_TRUE(r.ok);
+        const double diff = maxDiff(r.y, ref);
+        std::printf("float32: max |y_C - y_core| = %.3g, bound %.3g, max |y| %.3g\n", diff, bound,
+                    maxAbs(ref));
+        EXPECT_LE(diff, bound);
+        EXPECT_GT(diff, 0.0);  // float arithmetic did run
+    }
+}
+
+}  // namespace waterbed::io
