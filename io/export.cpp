@@ -293,6 +293,51 @@ std::string cDobFilter(const QuantizedFilter& q, const std::string& name, bool i
     return s;
 }
 
+/// Fixed point: every filter's stored integers, per-section fraction lengths and output gain.
+std::string cFixedCoefficients(const ExportBundle& b) {
+    if (!b.implementation || b.implementation->arithmetic != Arithmetic::Fixed) {
+        return {};
+    }
+    const int w = b.implementation->wordLength;
+    const std::string t = w == 16 ? "int16_t" : "int32_t";
+    std::string s = "\n/* ---- " + arithmeticLabel(*b.implementation) + " fixed point (" +
+                    std::to_string(w) + "-bit words in " + t +
+                    ") ----\n"
+                    " * Section i of a filter: {b0, b1, b2, a1, a2} = code[i][.] * 2^-frac[i] "
+                    "(Q(W - frac).frac, a0 = 2^frac[i]\n"
+                    " * implicit): products are accumulated in 64 bits and shifted right by "
+                    "frac[i]. The filter's output\n"
+                    " * gain is gain_code * 2^-gain_shift (gain_shift may be negative: a left "
+                    "shift). */\n";
+    for (const ExportFilter& f : b.filters) {
+        if (!f.quantized) {
+            continue;
+        }
+        const QuantizedFilter& q = *f.quantized;
+        const std::string base = "waterbed_" + f.snakeName;
+        const std::string n = std::to_string(std::max<std::size_t>(q.sections.size(), 1));
+        s += "static const " + t + " " + base + "_code[" + n + "][5] = {\n";
+        std::string fracs;
+        for (const QuantizedSection& sec : q.sections) {
+            s += "    {" + std::to_string(sec.code[0]) + ", " + std::to_string(sec.code[1]) + ", " +
+                 std::to_string(sec.code[2]) + ", " + std::to_string(sec.code[4]) + ", " +
+                 std::to_string(sec.code[5]) + "},\n";
+            fracs += (fracs.empty() ? "" : ", ") + std::to_string(sec.fractionLength);
+        }
+        if (q.sections.empty()) {
+            s += "    {1, 0, 0, 0, 0},\n";
+            fracs = "0";
+        }
+        s += "};\n";
+        s += "static const int " + base + "_frac[" + n + "] = {" + fracs + "};\n";
+        s +=
+            "static const " + t + " " + base + "_gain_code = " + std::to_string(q.gainCode) + ";\n";
+        s += "static const int " + base + "_gain_shift = " + std::to_string(q.gainFractionLength) +
+             ";\n";
+    }
+    return s;
+}
+
 /// The reference implementation of one DOB step (O Fig. 1 / 7) in double or float.
 std::string cDobStep(const ExportBundle& b) {
     const ExportFilter* q = findFilter(b, "q");
@@ -386,7 +431,8 @@ static inline T waterbed_dob_step(waterbed_dob_state *s, T y, T uc)
 
 QByteArray renderC(const ExportBundle& b) {
     std::string s = "/*\n" + headerComment(b, " * ") + " */\n";
-    s += "#ifndef WATERBED_EXPORT_H\n#define WATERBED_EXPORT_H\n\n#include <stddef.h>\n\n";
+    s += "#ifndef WATERBED_EXPORT_H\n#define WATERBED_EXPORT_H\n\n#include <stddef.h>\n#include "
+         "<stdint.h>\n\n";
     s += "static const double waterbed_fs = " + cDouble(b.spec.fs) + ";\n";
     for (const ExportFilter& f : b.filters) {
         const std::string base = "waterbed_" + f.snakeName;
@@ -461,6 +507,7 @@ static inline float waterbed_sos_step_f(const float sos[][6], size_t sections,
     return x;
 }
 )";
+    s += cFixedCoefficients(b);
     s += cDobStep(b);
     s += "\n#endif /* WATERBED_EXPORT_H */\n";
     return QByteArray::fromStdString(s);

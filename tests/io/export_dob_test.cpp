@@ -261,3 +261,55 @@ TEST(ExportDob, Float32CIsWithinTheRoundOffBound) {
 }
 
 }  // namespace waterbed::io
+
+namespace waterbed::io {
+
+/// Fixed point: the header's integers and shifts are the quantized coefficients (the C program
+/// rebuilds each value as code / 2^frac and prints it; the core's values must come back exactly).
+TEST(ExportDob, FixedPointCodesRebuildTheQuantizedCoefficients) {
+    for (const char* a : {"q15", "q23", "q31", "q2.14"}) {
+        SCOPED_TRACE(a);
+        const BuiltProject built = buildProject(preset("wafer-stage"));
+        const ImplementationReport r = analyzeImplementation(
+            built.loop.q, built.loop.zmPhatInv, parseArith(a, ImplementationSpec{}, "--arith"));
+        ExportBundle b = makeExportBundle("wafer-stage", built.loop.q, built.inverse, {});
+        quantizeBundle(b, r);
+        QTemporaryDir dir;
+        ASSERT_TRUE(test::writeFile(dir.filePath("dob.h"), renderExport(b, ExportFormat::C)));
+        const QByteArray main = R"(#include <stdio.h>
+#include "dob.h"
+static double p2(int n) { double v = 1.0; while (n > 0) { v *= 2.0; --n; } while (n < 0) { v /= 2.0; ++n; } return v; }
+int main(void) {
+    size_t i, c;
+    for (i = 0; i < sizeof waterbed_q_code / sizeof waterbed_q_code[0]; ++i)
+        for (c = 0; c < 5; ++c)
+            printf("%.17g\n", (double)waterbed_q_code[i][c] / p2(waterbed_q_frac[i]));
+    printf("%.17g\n", (double)waterbed_q_gain_code / p2(waterbed_q_gain_shift));
+    return 0;
+}
+)";
+        ASSERT_TRUE(test::writeFile(dir.filePath("main.c"), main));
+        for (const QString& cc : compilers()) {
+            const QString exe = dir.filePath("codes");
+            const test::ProcessResult c =
+                test::runProgram(cc, {"-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-o",
+                                      exe, dir.filePath("main.c")});
+            ASSERT_EQ(c.exitCode, 0) << c.err.toStdString();
+            const test::ProcessResult run = test::runProgram(exe, {});
+            std::vector<double> got;
+            for (const QByteArray& line : run.out.split('\n')) {
+                if (!line.isEmpty()) {
+                    got.push_back(line.toDouble());
+                }
+            }
+            std::vector<double> want;
+            for (const QuantizedSection& s : r.filters[0].sections) {
+                want.insert(want.end(), {s.row[0], s.row[1], s.row[2], s.row[4], s.row[5]});
+            }
+            want.push_back(r.filters[0].gain);
+            EXPECT_EQ(got, want);
+        }
+    }
+}
+
+}  // namespace waterbed::io
