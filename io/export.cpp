@@ -338,28 +338,8 @@ std::string cFixedCoefficients(const ExportBundle& b) {
     return s;
 }
 
-/// The reference implementation of one DOB step (O Fig. 1 / 7) in double or float.
-std::string cDobStep(const ExportBundle& b) {
-    const ExportFilter* q = findFilter(b, "q");
-    const ExportFilter* inv = findFilter(b, "nominalInverse");
-    if (!b.implementation || b.implementation->arithmetic == Arithmetic::Fixed || !q || !inv ||
-        !q->quantized || !inv->quantized) {
-        return {};
-    }
-    const bool isFloat = b.implementation->arithmetic == Arithmetic::Float32;
-    std::string t = isFloat ? "float" : "double";
-    std::string s = "\n/* ---- Reference implementation of one DOB step (O Fig. 1 / 7), in " + t +
-                    " ----\n"
-                    " * d_r = z^-m Phat^-1 y - z^-m u, d_hat = Q d_r, u = u_c - d_hat (for m = 0: "
-                    "d_r = Phat^-1 y - (u_c - d_hat(k-1))).\n"
-                    " * Each filter is a cascade of direct form II transposed sections {b0, b1, "
-                    "b2, a1, a2} (a0 = 1)\n"
-                    " * followed by its output gain. State in a struct, no allocation, no libm. "
-                    "*/\n";
-    s += "#define WATERBED_DOB_DELAY " + std::to_string(b.dobDelay) + "\n";
-    s += cDobFilter(*q->quantized, "waterbed_dob_q", isFloat);
-    s += cDobFilter(*inv->quantized, "waterbed_dob_inv", isFloat);
-    std::string body = R"(
+/// The DOB step in C with `T` for the arithmetic's type (replaced by cDobStep).
+constexpr const char* kDobStepTemplate = R"(
 typedef struct {
     T q[waterbed_dob_q_SECTIONS][2];
     T inv[waterbed_dob_inv_SECTIONS][2];
@@ -417,6 +397,29 @@ static inline T waterbed_dob_step(waterbed_dob_state *s, T y, T uc)
     return u;
 }
 )";
+
+/// The reference implementation of one DOB step (O Fig. 1 / 7) in double or float.
+std::string cDobStep(const ExportBundle& b) {
+    const ExportFilter* q = findFilter(b, "q");
+    const ExportFilter* inv = findFilter(b, "nominalInverse");
+    if (!b.implementation || b.implementation->arithmetic == Arithmetic::Fixed || !q || !inv ||
+        !q->quantized || !inv->quantized) {
+        return {};
+    }
+    const bool isFloat = b.implementation->arithmetic == Arithmetic::Float32;
+    std::string t = isFloat ? "float" : "double";
+    std::string s = "\n/* ---- Reference implementation of one DOB step (O Fig. 1 / 7), in " + t +
+                    " ----\n"
+                    " * d_r = z^-m Phat^-1 y - z^-m u, d_hat = Q d_r, u = u_c - d_hat (for m = 0: "
+                    "d_r = Phat^-1 y - (u_c - d_hat(k-1))).\n"
+                    " * Each filter is a cascade of direct form II transposed sections {b0, b1, "
+                    "b2, a1, a2} (a0 = 1)\n"
+                    " * followed by its output gain. State in a struct, no allocation, no libm. "
+                    "*/\n";
+    s += "#define WATERBED_DOB_DELAY " + std::to_string(b.dobDelay) + "\n";
+    s += cDobFilter(*q->quantized, "waterbed_dob_q", isFloat);
+    s += cDobFilter(*inv->quantized, "waterbed_dob_inv", isFloat);
+    const std::string body = kDobStepTemplate;
     std::string out;
     for (std::size_t i = 0; i < body.size(); ++i) {
         if (body[i] == 'T' && (i == 0 || !std::isalnum(static_cast<unsigned char>(body[i - 1]))) &&
@@ -520,6 +523,7 @@ namespace {
 /// The quantized filter's rows with its output gain folded into the first row's b's.
 std::vector<SosRow> foldedRows(const QuantizedFilter& q) {
     std::vector<SosRow> rows;
+    rows.reserve(q.sections.size());
     for (const QuantizedSection& s : q.sections) {
         rows.push_back(s.row);
     }
@@ -535,6 +539,7 @@ std::vector<SosRow> foldedRows(const QuantizedFilter& q) {
 
 Sos sosOfRows(const std::vector<SosRow>& rows) {
     std::vector<Biquad> secs;
+    secs.reserve(rows.size());
     for (const SosRow& r : rows) {
         secs.push_back({r[0], r[1], r[2], r[3], r[4], r[5]});
     }
