@@ -342,10 +342,11 @@ ImplementationReport analyzeImplementation(const QDesign& design,
     return r;
 }
 
-FixedDob::FixedDob(QuantizedFilter q, QuantizedFilter inverse, int delay)
-    : m_f{std::move(q), std::move(inverse)}, m_delay(delay) {
+FixedDob::FixedDob(QuantizedFilter q, QuantizedFilter inverse, int delay,
+                   SectionStructure structure)
+    : m_f{std::move(q), std::move(inverse)}, m_structure(structure), m_delay(delay) {
     for (int i = 0; i < 2; ++i) {
-        m_s[i].assign(m_f[i].sections.size(), {0.0, 0.0});
+        m_s[i].assign(m_f[i].sections.size(), {0.0, 0.0, 0.0, 0.0});
     }
     m_uHist.assign(static_cast<std::size_t>(std::max(delay, 1)), 0.0);
     m_peaks.assign(m_f[0].sections.size() + m_f[1].sections.size(), 0.0);
@@ -356,16 +357,23 @@ double FixedDob::cascade(int which, double x) {
     const std::vector<QuantizedSection>& secs = m_f[which].sections;
     for (std::size_t k = 0; k < secs.size(); ++k) {
         const SosRow& r = secs[k].row;
-        std::array<double, 2>& s = m_s[which][k];
-        double y = r[0] * x + s[0];
-        s[0] = r[1] * x - r[4] * y + s[1];
-        s[1] = r[2] * x - r[5] * y;
+        std::array<double, 4>& s = m_s[which][k];
+        double y = 0.0;
+        if (m_structure == SectionStructure::Df1) {
+            y = r[0] * x + r[1] * s[0] + r[2] * s[1] - r[4] * s[2] - r[5] * s[3];
+            s = {x, s[0], y, s[2]};
+        } else {
+            y = r[0] * x + s[0];
+            s[0] = r[1] * x - r[4] * y + s[1];
+            s[1] = r[2] * x - r[5] * y;
+        }
         if (m_inject.filter == which && m_inject.k == k) {
-            s[0] += m_inject.v;
+            s[m_structure == SectionStructure::Df1 ? 2 : 0] += m_inject.v;
             m_inject.filter = -1;
         }
-        m_peaks[offset + k] = std::max(
-            {m_peaks[offset + k], std::abs(x), std::abs(y), std::abs(s[0]), std::abs(s[1])});
+        m_peaks[offset + k] =
+            std::max({m_peaks[offset + k], std::abs(x), std::abs(y), std::abs(s[0]), std::abs(s[1]),
+                      std::abs(s[2]), std::abs(s[3])});
         x = y;
     }
     return m_f[which].gain * x;

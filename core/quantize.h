@@ -112,14 +112,17 @@ ImplementationReport analyzeImplementation(const QDesign& design,
 /// The fixed (non-adaptive) DOB of O Fig. 1 on realised filters, in double: d_r = z^-m Phat^-1 y
 /// - z^-m u (m = 0: the controller part of u and the previous d_hat, as the simulator does),
 /// d_hat = Q d_r, u = u_c - d_hat. Sections in direct form II transposed, each filter's gain after
-/// its cascade: the reference the exported C (io/export.h) is tested against.
+/// its cascade (direct form I on request): the reference the exported C (io/export.h) is tested
+/// against.
 class FixedDob {
 public:
-    FixedDob(QuantizedFilter q, QuantizedFilter inverse, int delay);
+    FixedDob(QuantizedFilter q, QuantizedFilter inverse, int delay,
+             SectionStructure structure = SectionStructure::Df2t);
     /// The plant input u for the measured y and the controller output uc; advances the state.
     double step(double y, double uc);
     double dHat() const { return m_dHat; }
-    /// Adds `v` to the first state of section k of Q (filter 0) or of the inverse (filter 1), or
+    /// Adds `v` to the first state (DF1: y(k-1)) of section k of Q (filter 0) or of the inverse
+    /// (filter 1), or
     /// to u (filter 2), at the next step: the round-off injection of an error analysis (every
     /// rounding of a DF2T section enters its first state, directly or one sample later).
     void inject(int filter, std::size_t k, double v) { m_inject = {filter, k, v}; }
@@ -134,7 +137,8 @@ private:
         double v = 0.0;
     };
     QuantizedFilter m_f[2];
-    std::vector<std::array<double, 2>> m_s[2];
+    std::vector<std::array<double, 4>> m_s[2];  ///< DF2T: s0, s1; DF1: x1, x2, y1, y2
+    SectionStructure m_structure = SectionStructure::Df2t;
     std::vector<double> m_uHist;
     std::vector<double> m_peaks;
     int m_delay = 0;

@@ -341,8 +341,8 @@ std::string cFixedCoefficients(const ExportBundle& b) {
 /// The DOB step in C with `T` for the arithmetic's type (replaced by cDobStep).
 constexpr const char* kDobStepTemplate = R"(
 typedef struct {
-    T q[waterbed_dob_q_SECTIONS][2];
-    T inv[waterbed_dob_inv_SECTIONS][2];
+    T q[waterbed_dob_q_SECTIONS][4];
+    T inv[waterbed_dob_inv_SECTIONS][4];
     T u_hist[WATERBED_DOB_DELAY > 0 ? WATERBED_DOB_DELAY : 1];
     T dhat;
 } waterbed_dob_state;
@@ -351,10 +351,10 @@ static inline void waterbed_dob_init(waterbed_dob_state *s)
 {
     size_t i;
     for (i = 0; i < waterbed_dob_q_SECTIONS; ++i) {
-        s->q[i][0] = s->q[i][1] = (T)0;
+        s->q[i][0] = s->q[i][1] = s->q[i][2] = s->q[i][3] = (T)0;
     }
     for (i = 0; i < waterbed_dob_inv_SECTIONS; ++i) {
-        s->inv[i][0] = s->inv[i][1] = (T)0;
+        s->inv[i][0] = s->inv[i][1] = s->inv[i][2] = s->inv[i][3] = (T)0;
     }
     for (i = 0; i < (WATERBED_DOB_DELAY > 0 ? WATERBED_DOB_DELAY : 1); ++i) {
         s->u_hist[i] = (T)0;
@@ -362,13 +362,24 @@ static inline void waterbed_dob_init(waterbed_dob_state *s)
     s->dhat = (T)0;
 }
 
-static inline T waterbed_dob_cascade(const T sec[][5], size_t n, T gain, T st[][2], T x)
+/* WATERBED_DOB_DF1 1: direct form I (st = x(k-1), x(k-2), y(k-1), y(k-2)); else direct form II
+ * transposed (st[0], st[1]). */
+static inline T waterbed_dob_cascade(const T sec[][5], size_t n, T gain, T st[][4], T x)
 {
     size_t i;
     for (i = 0; i < n; ++i) {
+#if WATERBED_DOB_DF1
+        const T y = sec[i][0] * x + sec[i][1] * st[i][0] + sec[i][2] * st[i][1] -
+                    sec[i][3] * st[i][2] - sec[i][4] * st[i][3];
+        st[i][1] = st[i][0];
+        st[i][0] = x;
+        st[i][3] = st[i][2];
+        st[i][2] = y;
+#else
         const T y = sec[i][0] * x + st[i][0];
         st[i][0] = sec[i][1] * x - sec[i][3] * y + st[i][1];
         st[i][1] = sec[i][2] * x - sec[i][4] * y;
+#endif
         x = y;
     }
     return gain * x;
@@ -417,6 +428,8 @@ std::string cDobStep(const ExportBundle& b) {
                     " * followed by its output gain. State in a struct, no allocation, no libm. "
                     "*/\n";
     s += "#define WATERBED_DOB_DELAY " + std::to_string(b.dobDelay) + "\n";
+    s += std::string("#define WATERBED_DOB_DF1 ") +
+         (b.implementation->structure == SectionStructure::Df1 ? "1" : "0") + "\n";
     s += cDobFilter(*q->quantized, "waterbed_dob_q", isFloat);
     s += cDobFilter(*inv->quantized, "waterbed_dob_inv", isFloat);
     const std::string body = kDobStepTemplate;

@@ -180,8 +180,10 @@ struct DobCase {
     ImplementationReport report;
     FixedDob dob{QuantizedFilter{}, QuantizedFilter{}, 0};
 
-    explicit DobCase(const std::string& arith) {
-        const ImplementationSpec s = parseArith(arith, ImplementationSpec{}, "--arith");
+    explicit DobCase(const std::string& arith,
+                     SectionStructure structure = SectionStructure::Df2t) {
+        ImplementationSpec s = parseArith(arith, ImplementationSpec{}, "--arith");
+        s.structure = structure;
         report = analyzeImplementation(built.loop.q, built.loop.zmPhatInv, s);
         ExportBundle b = makeExportBundle("wafer-stage", built.loop.q, built.inverse, {});
         quantizeBundle(b, report);
@@ -189,11 +191,25 @@ struct DobCase {
         EXPECT_TRUE(test::writeFile(
             dir.filePath("main.c"),
             QByteArray::fromStdString(driver(loop, arith == "double" ? "double" : "float"))));
-        dob = FixedDob(report.filters[0], report.filters[2], b.dobDelay);
+        dob = FixedDob(report.filters[0], report.filters[2], b.dobDelay, structure);
     }
 };
 
 }  // namespace
+
+TEST(ExportDob, DoubleDf1CAgreesWithTheCoreLoop) {
+    DobCase s("double", SectionStructure::Df1);
+    const std::vector<double> ref = coreRun(s.loop, s.dob);
+    DobCase t("double");
+    EXPECT_GT(maxDiff(ref, coreRun(t.loop, t.dob)), 0.0);  // DF1 is not DF2T's arithmetic
+    EXPECT_LE(maxDiff(ref, coreRun(t.loop, t.dob)), 1e-6 * maxAbs(ref));
+    for (const QString& cc : compilers()) {
+        SCOPED_TRACE(cc.toStdString());
+        const CRun r = compileAndRun(cc, s.dir, s.loop);
+        ASSERT_TRUE(r.ok);
+        EXPECT_LE(maxDiff(r.y, ref), 1e-9 * maxAbs(ref));
+    }
+}
 
 TEST(ExportDob, DoubleCAgreesWithTheCoreLoop) {
     DobCase s("double");
