@@ -13,6 +13,7 @@
 #include "core/loop_model.h"
 #include "core/plant.h"
 #include "core/requirements.h"
+#include "core/quantize.h"
 
 namespace waterbed {
 
@@ -69,6 +70,9 @@ struct Project {
     std::optional<MeasuredFrf> measuredPlant;
     /// What the design must achieve (core/requirements.h); empty: no requirements.
     Requirements requirements;
+    /// The target arithmetic of the DOB's filters (issue 17, core/quantize.h); JSON
+    /// `implementation`. Absent: none chosen (the figures are those of double).
+    std::optional<ImplementationSpec> implementation;
     friend bool operator==(const Project&, const Project&) = default;
 };
 
