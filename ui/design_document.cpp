@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <numbers>
 
+#include "core/decibel.h"
 #include "core/design.h"
 #include "core/errors.h"
 #include "core/sim/default_scenario.h"
@@ -114,6 +116,22 @@ EditResult DesignDocument::setK0(double k0) {
 EditResult DesignDocument::setEta(std::optional<double> eta) {
     return edit(eta ? tr("Set eta") : tr("Switch eta off"), kEta,
                 [&](Project& p) { p.design.eta = eta; });
+}
+
+EditResult DesignDocument::setImplementation(std::optional<ImplementationSpec> spec) {
+    if (spec) {
+        try {
+            validate(*spec);
+            const LoopModel& loop = m_built->loop;
+            (void)analyzeImplementation(loop.q, loop.zmPhatInv, *spec);
+        } catch (const InputError& e) {
+            return refuse(QString::fromStdString(e.what()));
+        } catch (const NumericError& e) {
+            return refuse(QString::fromStdString(e.what()));
+        }
+    }
+    return edit(spec ? tr("Set the target arithmetic") : tr("Switch the implementation off"),
+                kImplementation, [&](Project& p) { p.implementation = spec; });
 }
 
 EditResult DesignDocument::setBandFrequency(int index, double hz) {
@@ -300,6 +318,7 @@ void DesignDocument::recompute() {
     const LoopModel& loop = m_built->loop;
     computeResponses(loop, frequencyGrid(loop), m_responses);
     m_warnings = m_built->warnings;  // buildProject already includes the Q design's warnings
+    recomputeImplementation();
     ++m_generation;
     if (!m_async) {
         m_metrics = designMetrics(loop.q);
@@ -314,6 +333,43 @@ void DesignDocument::recompute() {
     } else if (!m_analysisRunning) {
         startAnalysis();
     }  // else: finishAnalysis() starts the next run for the then current design
+}
+
+void DesignDocument::recomputeImplementation() {
+    m_impl.reset();
+    m_implQDb.clear();
+    m_implOmDb.clear();
+    const std::optional<ImplementationSpec>& spec = m_state.project.implementation;
+    if (!spec) {
+        return;
+    }
+    const LoopModel& loop = m_built->loop;
+    try {
+        m_impl = analyzeImplementation(loop.q, loop.zmPhatInv, *spec);
+    } catch (const std::exception& e) {
+        // A band or gain edit can make a set fraction length too short: said, not hidden.
+        m_warnings.push_back(std::string("implementation: ") + e.what());
+        return;
+    }
+    m_warnings.insert(m_warnings.end(), m_impl->warnings.begin(), m_impl->warnings.end());
+    if (spec->arithmetic == Arithmetic::Double) {
+        return;
+    }
+    const auto q = std::find_if(m_impl->filters.begin(), m_impl->filters.end(),
+                                [](const QuantizedFilter& f) { return f.id == "q"; });
+    if (q == m_impl->filters.end()) {
+        return;
+    }
+    const std::vector<double>& hz = m_responses.hz;
+    const int m = loop.q.spec().m;
+    m_implQDb.resize(hz.size());
+    m_implOmDb.resize(hz.size());
+    for (std::size_t i = 0; i < hz.size(); ++i) {
+        const double w = 2.0 * std::numbers::pi * hz[i] / loop.fs;
+        const cplx qv = q->evalW(w);
+        m_implQDb[i] = toDb(std::abs(qv));
+        m_implOmDb[i] = toDb(std::abs(1.0 - std::polar(1.0, -w * m) * qv));
+    }
 }
 
 void DesignDocument::startAnalysis() {

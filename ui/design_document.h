@@ -15,6 +15,7 @@
 
 #include "core/loop_analysis.h"
 #include "core/project.h"
+#include "core/quantize.h"
 #include "core/responses.h"
 #include "core/sim/scenario.h"
 #include "core/waterbed_metrics.h"
@@ -60,6 +61,13 @@ public:
     void waitForAnalysis();
     /// Warnings of the nominal inverse and of the Q design, in words.
     const std::vector<std::string>& warnings() const { return m_warnings; }
+    /// The target-arithmetic analysis of the current design (issue 17; core/quantize.h): nullopt
+    /// when the project chooses no implementation. Its warnings are part of warnings().
+    const std::optional<ImplementationReport>& implementation() const { return m_impl; }
+    /// |Q| and |1 - z^-m Q| in dB of the quantized Q on responses().hz (the overlay curves);
+    /// empty without an implementation or in double.
+    const std::vector<double>& implementationQDb() const { return m_implQDb; }
+    const std::vector<double>& implementationOmDb() const { return m_implOmDb; }
     /// -3 dB width (Hz) of the prototype notch at the first band for the current alpha
     /// (alphaToWidthHz); nullopt without bands.
     std::optional<double> notchWidthHz() const;
@@ -87,6 +95,10 @@ public:
     EditResult setK0(double k0);
     /// Cascaded IIR enhancement eta (Y eq. 17); nullopt switches it off.
     EditResult setEta(std::optional<double> eta);
+    /// The target arithmetic (project section `implementation`); nullopt: none. Refused, with the
+    /// core's message naming the field, when the spec is out of range or a set fraction length
+    /// cannot hold the current design's coefficients.
+    EditResult setImplementation(std::optional<ImplementationSpec> spec);
     /// Bands are kept sorted by frequency: after setBandFrequency or addBand the band may have
     /// moved; indexOfBand() finds it again. All band-frequency edits of one gesture (one drag)
     /// merge into one undo step.
@@ -146,6 +158,8 @@ private:
     void scheduleRecompute();
     void recompute();
     void startAnalysis();
+    /// Quantizes the current design (m_impl, the overlay curves, warnings).
+    void recomputeImplementation();
     void finishAnalysis(quint64 generation, const WaterbedMetrics& metrics,
                         const LoopAnalysis& analysis);
 
@@ -159,6 +173,8 @@ private:
     WaterbedMetrics m_metrics;
     LoopAnalysis m_analysis;
     std::vector<std::string> m_warnings;
+    std::optional<ImplementationReport> m_impl;
+    std::vector<double> m_implQDb, m_implOmDb;
     bool m_pending = false;
     double m_lastRecomputeMs = 0;
     bool m_async = false;

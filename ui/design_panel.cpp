@@ -24,6 +24,7 @@
 #include "core/design.h"
 #include "ui/design_document.h"
 #include "ui/edit_result.h"
+#include "ui/implementation_panel.h"
 #include "ui/number_box.h"
 
 namespace waterbed::ui {
@@ -173,6 +174,7 @@ DesignPanel::DesignPanel(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     layout->addWidget(buildBands());
     layout->addWidget(buildQFilter());
     layout->addWidget(buildFixedZeros());
+    layout->addWidget(new ImplementationPanel(doc));
     layout->addStretch();
     connectEdits();
     // Controls always show the document, except a field holding a refused entry: that keeps what

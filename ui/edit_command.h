@@ -20,6 +20,7 @@ enum MergeId : int {
     kK0 = 5,
     kEta = 6,
     kScenario = 7,
+    kImplementation = 8,
     kBandFrequency = 1000,
     kFixedZero = 2000,
 };

@@ -43,6 +43,7 @@ const QColor kGreen(0x2c, 0xa0, 0x2c);
 const QColor kRed(0xd6, 0x27, 0x28);
 const QColor kGrey(0x7f, 0x7f, 0x7f);
 const QColor kPurple(0x94, 0x67, 0xbd);  // snapshot "B"
+const QColor kBrown(0x8c, 0x56, 0x4b);   // the quantized design (issue 17)
 
 // The waterbed readout: word-wrapped, but without height-for-width (which QLabel turns on with
 // every setText of a wrapping label). The scroll area around the plots sizes a height-for-width
@@ -99,6 +100,7 @@ void PlotsWidget::createPlots() {
     m_qMag = m_qPlot->addSeries(tr("|Q|"), kBlue);
     m_qPhase = m_qPlot->addSeries(tr("phase Q"), kOrange, Qt::DashLine, PlotView::Side::Right);
     m_bQMag = m_qPlot->addSeries(tr("B: |Q|"), kPurple, Qt::DashLine);
+    m_implQ = m_qPlot->addSeries(tr("|Q| quantized"), kBrown, Qt::DashDotLine);
 
     m_sPlot = new PlotView(tr("Sensitivity"), tr("Magnitude (dB)"), Scale::Log);
     m_sPlot->setObjectName(QStringLiteral("sensitivityPlot"));
@@ -107,6 +109,7 @@ void PlotsWidget::createPlots() {
     m_om = m_sPlot->addSeries(tr("|1 - z^-m Q|"), kRed);
     m_bS = m_sPlot->addSeries(tr("B: |S|"), kPurple, Qt::DashLine);
     m_bOm = m_sPlot->addSeries(tr("B: |1 - z^-m Q|"), kPurple, Qt::DotLine);
+    m_implOm = m_sPlot->addSeries(tr("|1 - z^-m Q| quantized"), kBrown, Qt::DashDotLine);
 
     // Linear frequency: the Bode integral is over w, so equal areas mean equal integrals.
     m_wPlot = new PlotView(tr("Waterbed"), tr("ln |1 - z^-m Q|"), Scale::Linear);
@@ -117,6 +120,7 @@ void PlotsWidget::createPlots() {
     m_zero = m_wPlot->addSeries(QString(), kGrey, Qt::DotLine);
     m_lnOm = m_wPlot->addSeries(tr("ln |1 - z^-m Q|"), kRed);
     m_bLnOm = m_wPlot->addSeries(tr("B: ln |1 - z^-m Q|"), kPurple, Qt::DashLine);
+    m_implLnOm = m_wPlot->addSeries(tr("ln |1 - z^-m Q| quantized"), kBrown, Qt::DashDotLine);
     m_wPlot->chart()->legend()->markers(m_zero).constFirst()->setVisible(false);
 
     // No "<" in the title: with one, the SVG export was not a valid file (tst_plot_view).
@@ -138,7 +142,7 @@ void PlotsWidget::createPlots() {
     m_rPlot->watchName(m_worst);
     m_worst->attachAxis(m_rPlot->frequencyAxis());
     m_worst->attachAxis(m_rPlot->valueAxis());
-    for (QLineSeries* b : {m_bQMag, m_bS, m_bOm, m_bLnOm, m_bRQ}) {
+    for (QLineSeries* b : {m_bQMag, m_bS, m_bOm, m_bLnOm, m_bRQ, m_implQ, m_implOm, m_implLnOm}) {
         b->setVisible(false);
     }
 }
@@ -355,6 +359,31 @@ void PlotsWidget::refresh() {
     if (m_snapshot) {
         m_rPlot->setData(m_bRQ, m_snapshot->hz, m_snapshot->qDb, kDbLo, kDbHi);
     }
+    refreshImplementation(unit);
+}
+
+void PlotsWidget::refreshImplementation(double unit) {
+    const std::vector<double>& qDb = m_doc->implementationQDb();
+    const std::vector<double>& omDb = m_doc->implementationOmDb();
+    const std::vector<double>& hz = m_doc->responses().hz;
+    const bool on = !qDb.empty() && qDb.size() == hz.size() && m_doc->implementation();
+    for (QLineSeries* s : {m_implQ, m_implOm, m_implLnOm}) {
+        s->setVisible(on);
+    }
+    if (!on) {
+        return;
+    }
+    // The legend says which arithmetic: "float32: |Q|", "Q16 auto: |Q|", ...
+    const QString label = QString::fromStdString(m_doc->implementation()->label);
+    m_implQ->setName(tr("%1: |Q|").arg(label));
+    m_implOm->setName(tr("%1: |1 - z^-m Q|").arg(label));
+    m_implLnOm->setName(m_waterbedDb ? tr("%1: |1 - z^-m Q| (dB)").arg(label)
+                                     : tr("%1: ln |1 - z^-m Q|").arg(label));
+    m_qPlot->setData(m_implQ, hz, qDb, kDbLo, kDbHi);
+    m_sPlot->setData(m_implOm, hz, omDb, kDbLo, kDbHi);
+    std::vector<double> ln(omDb.size());
+    std::transform(omDb.begin(), omDb.end(), ln.begin(), [unit](double db) { return db * unit; });
+    m_wPlot->setData(m_implLnOm, hz, ln, kDbLo * unit, kDbHi * unit);
 }
 
 void PlotsWidget::refreshReadout() {

@@ -29,6 +29,8 @@ public:
     /// Redraws every plot from the document's current responses. While the widget is hidden
     /// (another tab is shown) it only notes that the plots are stale; showing it redraws.
     void refresh();
+    /// The quantized curves (issue 17); `unit` is the waterbed plot's (ln or dB) factor.
+    void refreshImplementation(double unit);
     /// Rewrites the waterbed readouts and the worst-margin marker from the document's metrics
     /// and loop analysis.
     void refreshReadout();
@@ -77,6 +79,10 @@ private:
     QLineSeries* m_bOm;
     QLineSeries* m_bLnOm;
     QLineSeries* m_bRQ;
+    // The quantized design's curves (issue 17), shown when the project has an implementation.
+    QLineSeries* m_implQ;
+    QLineSeries* m_implOm;
+    QLineSeries* m_implLnOm;
     QScatterSeries* m_worst;
     QCheckBox* m_dbBox;
     PlotView* m_qPlot;
