@@ -249,6 +249,7 @@ void PlotsWidget::setWaterbedDb(bool db) {
     m_lnOm->setName(db ? tr("|1 - z^-m Q| (dB)") : tr("ln |1 - z^-m Q|"));
     // The snapshot's legend follows the unit too (issue 12 item 9: it said "ln" in dB mode).
     m_bLnOm->setName(db ? tr("B: |1 - z^-m Q| (dB)") : tr("B: ln |1 - z^-m Q|"));
+    m_implLnOm->setName(db ? tr("|1 - z^-m Q| quantized (dB)") : tr("ln |1 - z^-m Q| quantized"));
     m_wPlot->fit();
     refresh();
 }
