@@ -12,6 +12,7 @@
 #include "core/errors.h"
 #include "core/sim/default_scenario.h"
 #include "ui/edit_command.h"
+#include "ui/requirements_eval.h"
 
 namespace waterbed::ui {
 
@@ -28,6 +29,8 @@ DesignDocument::DesignDocument(Project project, std::optional<sim::Scenario> sce
     }
     m_state.scenario = std::move(scenario);
     m_pool.setMaxThreadCount(1);
+    // The quick requirements are evaluated with the responses (updateRequirements).
+    connect(this, &DesignDocument::changed, this, &DesignDocument::requirementsChanged);
     m_validated.emplace(m_state.project, buildProject(m_state.project));
     recompute();
 }
@@ -194,6 +197,10 @@ EditResult DesignDocument::setScenario(std::optional<sim::Scenario> scenario,
                      [&](io::ProjectDocument& s) { s.scenario = std::move(scenario); });
 }
 
+EditResult DesignDocument::setRequirements(const Requirements& requirements, const QString& label) {
+    return edit(label, kNoMerge, [&](Project& p) { p.requirements = requirements; });
+}
+
 void DesignDocument::reset(io::ProjectDocument state, std::optional<BuiltProject> built) {
     std::vector<double>& bands = state.project.design.bandsHz;
     if (!std::is_sorted(bands.begin(), bands.end())) {
@@ -301,6 +308,7 @@ void DesignDocument::recompute() {
     computeResponses(loop, frequencyGrid(loop), m_responses);
     m_warnings = m_built->warnings;  // buildProject already includes the Q design's warnings
     ++m_generation;
+    updateRequirements();
     if (!m_async) {
         m_metrics = designMetrics(loop.q);
         m_analysis = analyzeLoop(loop);
@@ -346,6 +354,49 @@ void DesignDocument::finishAnalysis(quint64 generation, const WaterbedMetrics& m
     m_analysis = analysis;
     m_analysisGeneration = generation;
     emit analysisChanged();
+}
+
+void DesignDocument::updateRequirements() {
+    const Requirements& req = m_state.project.requirements;
+    const LoopModel& loop = m_built->loop;
+    if (!m_async || !req.needsLoop()) {
+        m_requirementsReport = evaluateRequirements(loop, req);
+        m_requirementsGeneration = m_generation;
+    } else {
+        // The quick ones now, live during a drag; the report stays whole (the loop ones of the
+        // previous design) until the worker's are in, unless the requirements changed.
+        refreshQuickRequirements(loop, req, m_requirementsReport);
+        if (!m_requirementsRunning) {
+            startRequirements();
+        }
+    }
+}
+
+void DesignDocument::startRequirements() {
+    m_requirementsRunning = true;
+    const quint64 generation = m_generation;
+    m_pool.start([this, generation, loop = m_built->loop, req = m_state.project.requirements] {
+        RequirementsReport report = evaluateRequirements(loop, req);
+        QMetaObject::invokeMethod(
+            this,
+            [this, generation, report = std::move(report)] {
+                finishRequirements(generation, report);
+            },
+            Qt::QueuedConnection);
+    });
+}
+
+void DesignDocument::finishRequirements(quint64 generation, const RequirementsReport& report) {
+    m_requirementsRunning = false;
+    if (generation != m_generation) {
+        if (!m_pending && m_async && m_state.project.requirements.needsLoop()) {
+            startRequirements();
+        }
+        return;
+    }
+    m_requirementsReport = report;
+    m_requirementsGeneration = generation;
+    emit requirementsChanged();
 }
 
 }  // namespace waterbed::ui

@@ -15,6 +15,7 @@
 
 #include "core/loop_analysis.h"
 #include "core/project.h"
+#include "core/requirements.h"
 #include "core/responses.h"
 #include "core/sim/scenario.h"
 #include "core/waterbed_metrics.h"
@@ -106,6 +107,15 @@ public:
     /// The simulation tab's scenario; validated against the project's sample rate. One undo step
     /// per call (consecutive edits within a gesture merge).
     EditResult setScenario(std::optional<sim::Scenario> scenario, const QString& label);
+    /// Replaces the requirements (issue 16); one undo step. Refused, naming the field
+    /// ("requirements.bands[0].widthHz") and the range, if the core's validateRequirements is.
+    EditResult setRequirements(const Requirements& requirements, const QString& label);
+    /// project().requirements evaluated on built() (issue 16; empty without requirements). The
+    /// ones that need only Q (bands on 1 - z^-m Q, the amplification cap: 0.4 ms at 10 bands)
+    /// are evaluated with the responses, before changed(); with asynchronous analysis the ones
+    /// that need the loop (2.6 ms at 10 bands) follow on the worker (requirementsChanged()).
+    const RequirementsReport& requirementsReport() const { return m_requirementsReport; }
+    bool requirementsPending() const { return m_requirementsGeneration != m_generation; }
 
     /// Replaces the whole state without an undo step and clears the undo stack (File > Open,
     /// New, crash recovery). `built`, when given, is state.project's build (io::LoadedProject:
@@ -134,6 +144,8 @@ signals:
     void wasReset();
     /// A gesture began (true) or ended (false).
     void gestureChanged(bool active);
+    /// requirementsReport() changed (with every recompute, and when the worker's part is in).
+    void requirementsChanged();
 
 private:
     friend class EditCommand;
@@ -148,6 +160,11 @@ private:
     void startAnalysis();
     void finishAnalysis(quint64 generation, const WaterbedMetrics& metrics,
                         const LoopAnalysis& analysis);
+    /// The requirements of the current design: all here, or the quick ones here and the rest on
+    /// the worker (latest design wins, as the analysis).
+    void updateRequirements();
+    void startRequirements();
+    void finishRequirements(quint64 generation, const RequirementsReport& report);
 
     io::ProjectDocument m_state;
     mutable std::optional<std::pair<Project, sim::Scenario>> m_defaultScenario;
@@ -168,6 +185,9 @@ private:
     QThreadPool m_pool;  // one worker thread; destroyed (joined) before the members it uses
     quint64 m_gesture = 0;
     quint64 m_gestureCount = 0;
+    RequirementsReport m_requirementsReport;
+    quint64 m_requirementsGeneration = 0;
+    bool m_requirementsRunning = false;
 };
 
 }  // namespace waterbed::ui

@@ -25,6 +25,7 @@
 #include "ui/design_document.h"
 #include "ui/edit_result.h"
 #include "ui/number_box.h"
+#include "ui/requirements_panel.h"
 
 namespace waterbed::ui {
 
@@ -173,6 +174,7 @@ DesignPanel::DesignPanel(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     layout->addWidget(buildBands());
     layout->addWidget(buildQFilter());
     layout->addWidget(buildFixedZeros());
+    layout->addWidget(new RequirementsPanel(doc));  // issue 16
     layout->addStretch();
     connectEdits();
     // Controls always show the document, except a field holding a refused entry: that keeps what

@@ -36,6 +36,8 @@
 #include "ui/number_format.h"
 #include "ui/plot_helper.h"
 #include "ui/plots_widget.h"
+#include "ui/requirements_eval.h"
+#include "ui/requirements_panel.h"
 #include "ui/simulation_tab.h"
 #include "ui/zplane_editor.h"
 
@@ -144,6 +146,11 @@ MainWindow::MainWindow(DesignDocument* doc, QWidget* parent) : QMainWindow(paren
     statusBar()->addPermanentWidget(m_warnings, 1);
     statusBar()->addPermanentWidget(m_robust);
     statusBar()->addPermanentWidget(m_stability);
+    m_requirementsStatus = new ElidingLabel();
+    m_requirementsStatus->setObjectName(QStringLiteral("requirementsStatus"));
+    statusBar()->addPermanentWidget(m_requirementsStatus);
+    connect(doc, &DesignDocument::requirementsChanged, this, &MainWindow::updateRequirementsStatus);
+    updateRequirementsStatus();
 
     connect(doc, &DesignDocument::analysisChanged, this, &MainWindow::updateStatus);
     connect(doc, &DesignDocument::error, this, &MainWindow::showError);
@@ -239,6 +246,13 @@ void MainWindow::buildMenus() {
     redo->setShortcuts(redoKeys);
     edit->addAction(undo);
     edit->addAction(redo);
+    edit->addSeparator();
+    QAction* tune = edit->addAction(tr("&Tune to requirements"), this, [this] {
+        m_tabs->setCurrentIndex(0);  // the Design tab, where the result is shown
+        m_panel->findChild<RequirementsPanel*>()->tune();
+    });
+    tune->setObjectName(QStringLiteral("editTune"));
+    tune->setStatusTip(tr("Search the free design parameters for one that meets the requirements"));
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* fit = view->addAction(tr("&Fit all plots"), m_plots, &PlotsWidget::fitAll);
@@ -407,6 +421,13 @@ void MainWindow::updateStatus() {
 
 void MainWindow::showError(const QString& message) {
     statusBar()->showMessage(message, 8000);
+}
+
+void MainWindow::updateRequirementsStatus() {
+    const RequirementsReport& r = m_doc->requirementsReport();
+    m_requirementsStatus->setFullText(requirementsSummary(r, m_doc->project().design.fs));
+    m_requirementsStatus->setStyleSheet(
+        r.allMet ? QString() : QStringLiteral("color: #d62728; font-weight: bold"));
 }
 
 }  // namespace waterbed::ui

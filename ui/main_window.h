@@ -59,6 +59,8 @@ private:
     void saveLayout() const;
     void updateStatus();
     void showError(const QString& message);
+    /// "requirements: N of M met" (or the worst violation) from the document (issue 16).
+    void updateRequirementsStatus();
 
     DesignDocument* m_doc;
     FileController* m_files;
@@ -77,6 +79,7 @@ private:
     QAction* m_presentationAction = nullptr;
     bool m_presentation = false;
     QFont m_normalFont;
+    ElidingLabel* m_requirementsStatus = nullptr;
 };
 
 }  // namespace waterbed::ui

@@ -25,6 +25,7 @@
 #include "ui/design_document.h"
 #include "ui/number_format.h"
 #include "ui/plot_helper.h"
+#include "ui/requirement_masks.h"
 
 namespace waterbed::ui {
 
@@ -89,6 +90,7 @@ PlotsWidget::PlotsWidget(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     });
     refresh();
     refreshReadout();
+    new RequirementMasks(m_sPlot, m_doc, this);  // issue 16: the requirements on the plot
 }
 
 void PlotsWidget::createPlots() {

@@ -1,0 +1,155 @@
+#include "ui/requirement_masks.h"
+
+#include <QAreaSeries>
+#include <QBrush>
+#include <QChart>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QValueAxis>
+#include <algorithm>
+#include <vector>
+
+#include "core/decibel.h"
+#include "ui/design_document.h"
+#include "ui/plot_helper.h"
+
+namespace waterbed::ui {
+
+namespace {
+
+/// The top of every forbidden region: the core's dB ceiling (the chart clips to its axes).
+constexpr double kTop = -waterbed::kDbFloor;
+
+/// Linear interpolation of `db` over `hz` at x (clamped to the ends).
+double curveAt(const std::vector<double>& hz, const std::vector<double>& db, double x) {
+    const auto it = std::lower_bound(hz.begin(), hz.end(), x);
+    if (it == hz.begin()) {
+        return db.front();
+    }
+    if (it == hz.end()) {
+        return db.back();
+    }
+    const auto i = static_cast<std::size_t>(it - hz.begin());
+    const double t = (x - hz[i - 1]) / (hz[i] - hz[i - 1]);
+    return db[i - 1] + t * (db[i] - db[i - 1]);
+}
+
+QAreaSeries* maskArea(PlotView* plot, const QString& name, const QColor& fill) {
+    auto* area = new QAreaSeries();
+    area->setUpperSeries(new QLineSeries(area));
+    area->setLowerSeries(new QLineSeries(area));
+    area->setName(name);
+    area->setPen(Qt::NoPen);
+    area->setBrush(fill);
+    plot->chart()->addSeries(area);
+    area->attachAxis(plot->frequencyAxis());
+    area->attachAxis(plot->valueAxis());
+    // The curves' legend stays as it was: the regions explain themselves (tool tip of the plot).
+    for (QLegendMarker* m : plot->chart()->legend()->markers(area)) {
+        m->setVisible(false);
+    }
+    return area;
+}
+
+}  // namespace
+
+RequirementMasks::RequirementMasks(PlotView* plot, DesignDocument* doc, QObject* parent)
+    : QObject(parent),
+      m_plot(plot),
+      m_doc(doc),
+      m_forbidden(maskArea(plot, tr("requirement (forbidden)"), QColor(127, 127, 127, 60))),
+      m_violated(maskArea(plot, tr("requirement violated"), QColor(214, 39, 40, 150))) {
+    connect(doc, &DesignDocument::requirementsChanged, this, &RequirementMasks::refresh);
+    refresh();
+}
+
+QList<MaskSegment> RequirementMasks::segments(const DesignDocument& doc) {
+    const Requirements& req = doc.project().requirements;
+    const std::vector<double>& hz = doc.responses().hz;
+    QList<MaskSegment> out;
+    if (hz.empty()) {
+        return out;
+    }
+    const double lo = hz.front(), hi = hz.back();
+    for (const BandRequirement& b : req.bands) {
+        out.append({std::max(b.hz - b.widthHz / 2, lo), std::min(b.hz + b.widthHz / 2, hi),
+                    -b.attenuationDb, b.response == RequirementResponse::S});
+    }
+    if (req.maxAmplificationDb) {
+        out.append({std::max(req.amplificationLoHz.value_or(lo), lo),
+                    std::min(req.amplificationHiHz.value_or(hi), hi), *req.maxAmplificationDb,
+                    false});
+    }
+    if (req.maxSensitivityDb) {
+        out.append({lo, hi, *req.maxSensitivityDb, true});
+    }
+    out.erase(std::remove_if(out.begin(), out.end(),
+                             [](const MaskSegment& s) { return !(s.hiHz > s.loHz); }),
+              out.end());
+    return out;
+}
+
+void RequirementMasks::refresh() {
+    const QList<MaskSegment> segs = segments(*m_doc);
+    // Forbidden: above the lowest limit that covers each stretch between breakpoints.
+    std::vector<double> cuts;
+    for (const MaskSegment& s : segs) {
+        cuts.push_back(s.loHz);
+        cuts.push_back(s.hiHz);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+    QList<QPointF> top, bottom;
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+        const double a = cuts[i], b = cuts[i + 1], mid = (a + b) / 2;
+        double limit = kTop;
+        for (const MaskSegment& s : segs) {
+            if (s.loHz <= mid && mid <= s.hiHz) {
+                limit = std::min(limit, s.limitDb);
+            }
+        }
+        top << QPointF(a, kTop) << QPointF(b, kTop);
+        bottom << QPointF(a, limit) << QPointF(b, limit);
+    }
+    m_forbidden->upperSeries()->replace(top);
+    m_forbidden->lowerSeries()->replace(bottom);
+
+    // Violated: between each limit and the curve where the curve is above it; every segment
+    // starts and ends on its limit, so the joins between segments enclose nothing.
+    const Responses& r = m_doc->responses();
+    QList<QPointF> up, low;
+    for (const MaskSegment& s : segs) {
+        const std::vector<double>& db = s.onS ? r.sDb : r.omDb;
+        const auto add = [&](double x) {
+            up << QPointF(x, std::max(curveAt(r.hz, db, x), s.limitDb));
+            low << QPointF(x, s.limitDb);
+        };
+        up << QPointF(s.loHz, s.limitDb);
+        low << QPointF(s.loHz, s.limitDb);
+        add(s.loHz);
+        for (auto it = std::upper_bound(r.hz.begin(), r.hz.end(), s.loHz);
+             it != r.hz.end() && *it < s.hiHz; ++it) {
+            add(*it);
+        }
+        add(s.hiHz);
+        up << QPointF(s.hiHz, s.limitDb);
+        low << QPointF(s.hiHz, s.limitDb);
+    }
+    m_violated->upperSeries()->replace(up);
+    m_violated->lowerSeries()->replace(low);
+    m_forbidden->setVisible(!segs.isEmpty());
+    m_violated->setVisible(!segs.isEmpty());
+}
+
+double RequirementMasks::violatedHeightDb() const {
+    const QList<QPointF> up = m_violated->upperSeries()->points();
+    const QList<QPointF> low = m_violated->lowerSeries()->points();
+    double h = 0;
+    for (qsizetype i = 0; i < std::min(up.size(), low.size()); ++i) {
+        h = std::max(h, up[i].y() - low[i].y());
+    }
+    return h;
+}
+
+}  // namespace waterbed::ui

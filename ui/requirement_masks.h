@@ -1,0 +1,50 @@
+#pragma once
+/// @file
+/// The requirements of issue 16 drawn on the sensitivity plot the way Control System Designer
+/// draws bounds: each band requirement forbids the region above -A dB over [hz - W/2, hz + W/2]
+/// (for |1 - z^-m Q| or |S|), the amplification cap the region above X dB over its range, the
+/// peak-|S| cap the region above Y dB; shaded grey, and where the design's curve enters a
+/// forbidden region that part is filled red (between the limit and the curve).
+
+#include <QList>
+#include <QObject>
+#include <QPointF>
+
+class QAreaSeries;
+
+namespace waterbed::ui {
+
+class DesignDocument;
+class PlotView;
+
+/// One forbidden region: the response must stay at or below `limitDb` over [loHz, hiHz].
+struct MaskSegment {
+    double loHz = 0, hiHz = 0, limitDb = 0;
+    bool onS = false;  ///< |S| with the DOB; else |1 - z^-m Q|
+};
+
+class RequirementMasks : public QObject {
+    Q_OBJECT
+public:
+    /// Adds the two areas to `plot` (which must outlive this) and follows `doc`.
+    RequirementMasks(PlotView* plot, DesignDocument* doc, QObject* parent = nullptr);
+
+    /// Redraws from the document's requirements and responses.
+    void refresh();
+
+    QAreaSeries* forbidden() const { return m_forbidden; }
+    QAreaSeries* violated() const { return m_violated; }
+
+    /// The segments of the document's requirements (bands clipped to the plotted range).
+    static QList<MaskSegment> segments(const DesignDocument& doc);
+    /// The greatest height (dB) of the red area: > 0 where a curve enters a forbidden region.
+    double violatedHeightDb() const;
+
+private:
+    PlotView* m_plot;
+    DesignDocument* m_doc;
+    QAreaSeries* m_forbidden;
+    QAreaSeries* m_violated;
+};
+
+}  // namespace waterbed::ui
