@@ -6,6 +6,7 @@
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QPen>
 #include <QValueAxis>
 #include <algorithm>
 #include <vector>
@@ -35,12 +36,13 @@ double curveAt(const std::vector<double>& hz, const std::vector<double>& db, dou
     return db[i - 1] + t * (db[i] - db[i - 1]);
 }
 
-QAreaSeries* maskArea(PlotView* plot, const QString& name, const QColor& fill) {
+QAreaSeries* maskArea(PlotView* plot, const QString& name, const QColor& fill,
+                      const QColor& outline, double width) {
     auto* area = new QAreaSeries();
     area->setUpperSeries(new QLineSeries(area));
     area->setLowerSeries(new QLineSeries(area));
     area->setName(name);
-    area->setPen(Qt::NoPen);
+    area->setPen(QPen(outline, width));
     area->setBrush(fill);
     plot->chart()->addSeries(area);
     area->attachAxis(plot->frequencyAxis());
@@ -52,14 +54,16 @@ QAreaSeries* maskArea(PlotView* plot, const QString& name, const QColor& fill) {
     return area;
 }
 
+const QColor kRed(214, 39, 40);
+
 }  // namespace
 
 RequirementMasks::RequirementMasks(PlotView* plot, DesignDocument* doc, QObject* parent)
     : QObject(parent),
       m_plot(plot),
       m_doc(doc),
-      m_forbidden(maskArea(plot, tr("requirement (forbidden)"), QColor(127, 127, 127, 60))),
-      m_violated(maskArea(plot, tr("requirement violated"), QColor(214, 39, 40, 150))) {
+      m_forbidden(maskArea(plot, tr("requirement (forbidden)"), QColor(127, 127, 127, 60),
+                           QColor(127, 127, 127), 1.0)) {
     connect(doc, &DesignDocument::requirementsChanged, this, &RequirementMasks::refresh);
     refresh();
 }
@@ -115,39 +119,56 @@ void RequirementMasks::refresh() {
     m_forbidden->upperSeries()->replace(top);
     m_forbidden->lowerSeries()->replace(bottom);
 
-    // Violated: between each limit and the curve where the curve is above it; every segment
-    // starts and ends on its limit, so the joins between segments enclose nothing.
+    m_forbidden->setVisible(!segs.isEmpty());
+
+    // Violated: between the limit and the curve over the requirement's interval, one area per
+    // violated requirement (a met one draws nothing).
     const Responses& r = m_doc->responses();
-    QList<QPointF> up, low;
+    int used = 0;
     for (const MaskSegment& s : segs) {
         const std::vector<double>& db = s.onS ? r.sDb : r.omDb;
+        QList<QPointF> up, low;
+        bool violated = false;
         const auto add = [&](double x) {
-            up << QPointF(x, std::max(curveAt(r.hz, db, x), s.limitDb));
+            const double y = curveAt(r.hz, db, x);
+            violated = violated || y > s.limitDb;
+            up << QPointF(x, std::max(y, s.limitDb));
             low << QPointF(x, s.limitDb);
         };
-        up << QPointF(s.loHz, s.limitDb);
-        low << QPointF(s.loHz, s.limitDb);
         add(s.loHz);
         for (auto it = std::upper_bound(r.hz.begin(), r.hz.end(), s.loHz);
              it != r.hz.end() && *it < s.hiHz; ++it) {
             add(*it);
         }
         add(s.hiHz);
-        up << QPointF(s.hiHz, s.limitDb);
-        low << QPointF(s.hiHz, s.limitDb);
+        if (!violated) {
+            continue;
+        }
+        if (used == m_violated.size()) {
+            m_violated.append(maskArea(m_plot, tr("requirement violated"),
+                                       QColor(kRed.red(), kRed.green(), kRed.blue(), 150), kRed,
+                                       1.5));
+        }
+        QAreaSeries* area = m_violated[used++];
+        area->upperSeries()->replace(up);
+        area->lowerSeries()->replace(low);
+        area->setVisible(true);
     }
-    m_violated->upperSeries()->replace(up);
-    m_violated->lowerSeries()->replace(low);
-    m_forbidden->setVisible(!segs.isEmpty());
-    m_violated->setVisible(!segs.isEmpty());
+    for (qsizetype i = used; i < m_violated.size(); ++i) {
+        m_violated[i]->setVisible(false);
+        m_violated[i]->upperSeries()->clear();
+        m_violated[i]->lowerSeries()->clear();
+    }
 }
 
 double RequirementMasks::violatedHeightDb() const {
-    const QList<QPointF> up = m_violated->upperSeries()->points();
-    const QList<QPointF> low = m_violated->lowerSeries()->points();
     double h = 0;
-    for (qsizetype i = 0; i < std::min(up.size(), low.size()); ++i) {
-        h = std::max(h, up[i].y() - low[i].y());
+    for (const QAreaSeries* area : m_violated) {
+        const QList<QPointF> up = area->upperSeries()->points();
+        const QList<QPointF> low = area->lowerSeries()->points();
+        for (qsizetype i = 0; i < std::min(up.size(), low.size()); ++i) {
+            h = std::max(h, up[i].y() - low[i].y());
+        }
     }
     return h;
 }

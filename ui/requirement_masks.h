@@ -3,9 +3,11 @@
 /// The requirements of issue 16 drawn on the sensitivity plot the way Control System Designer
 /// draws bounds: each band requirement forbids the region above -A dB over [hz - W/2, hz + W/2]
 /// (for |1 - z^-m Q| or |S|), the amplification cap the region above X dB over its range, the
-/// peak-|S| cap the region above Y dB; shaded grey, and where the design's curve enters a
-/// forbidden region that part is filled red (between the limit and the curve).
+/// peak-|S| cap the region above Y dB; shaded grey with a grey outline (a 4 Hz band is a pixel or
+/// two wide on the log axis), and a violated requirement is filled red between its limit and
+/// the curve, outlined in red (one area per violated requirement, made as needed).
 
+#include <QColor>
 #include <QList>
 #include <QObject>
 #include <QPointF>
@@ -33,7 +35,6 @@ public:
     void refresh();
 
     QAreaSeries* forbidden() const { return m_forbidden; }
-    QAreaSeries* violated() const { return m_violated; }
 
     /// The segments of the document's requirements (bands clipped to the plotted range).
     static QList<MaskSegment> segments(const DesignDocument& doc);
@@ -44,7 +45,7 @@ private:
     PlotView* m_plot;
     DesignDocument* m_doc;
     QAreaSeries* m_forbidden;
-    QAreaSeries* m_violated;
+    QList<QAreaSeries*> m_violated;  // the first violatedCount() are in use
 };
 
 }  // namespace waterbed::ui

@@ -66,6 +66,12 @@ public:
     }
 };
 
+/// The table's short verdict: "met +3.2 dB" / "violated 4.1 dB" (the rest in its tool tip).
+QString shortReadout(const RequirementResult& r) {
+    return r.met ? RequirementsPanel::tr("met +%1 dB").arg(readableNumber(r.marginDb, 3))
+                 : RequirementsPanel::tr("violated %1 dB").arg(readableNumber(-r.marginDb, 3));
+}
+
 /// "met, margin 3.2 dB" / "violated by 4.1 dB at 101 Hz".
 QString readoutText(const RequirementResult& r, double fs) {
     const QString at = r.name == "closedLoopStable"
@@ -121,10 +127,19 @@ QWidget* RequirementsPanel::buildTable() {
     l->setContentsMargins(0, 0, 0, 0);
     m_table = new QTableWidget(0, kColumns);
     m_table->setObjectName(QStringLiteral("requirementsTable"));
+    // Short headers (the panel is narrow); each says in full in its tool tip.
     m_table->setHorizontalHeaderLabels(
-        {tr("Response"), tr("Band (Hz)"), tr("Min atten. (dB)"), tr("Width (Hz)"), tr("Readout")});
+        {tr("Response"), tr("Hz"), tr("A (dB)"), tr("W (Hz)"), tr("Margin")});
+    const QStringList tips{tr("The response: |1 - z^-m Q| or |S| with the DOB"),
+                           tr("Centre of the band, Hz"), tr("Minimum attenuation A, dB"),
+                           tr("Width W of the band, Hz"),
+                           tr("Met or violated, and by how many dB (hover for the details)")};
+    for (int c = 0; c < kColumns; ++c) {
+        m_table->horizontalHeaderItem(c)->setToolTip(tips[c]);
+    }
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_table->horizontalHeader()->setStretchLastSection(true);
+    m_table->horizontalHeader()->setSectionResizeMode(kReadout, QHeaderView::Stretch);
+    m_table->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 10);
     m_table->setItemDelegate(new NumberDelegate(m_table));
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -360,7 +375,7 @@ void RequirementsPanel::sync() {
             if (!combo) {
                 combo = new QComboBox();
                 combo->setObjectName(QStringLiteral("requirementResponse%1").arg(i));
-                combo->addItems({tr("|1 - z^-m Q|"), tr("|S|")});
+                combo->addItems({tr("|1-z^-mQ|"), tr("|S|")});
                 combo->setFrame(false);
                 connect(combo, &QComboBox::currentIndexChanged, this,
                         [this, i](int index) { onResponseChanged(i, index); });
@@ -418,12 +433,12 @@ void RequirementsPanel::syncReadouts() {
         if (!item) {
             continue;
         }
-        item->setText(r ? readoutText(*r, fs) : QStringLiteral("–"));
+        item->setText(r ? shortReadout(*r) : QStringLiteral("–"));
         item->setForeground(r ? (r->met ? kMet : kViolated) : QColor(Qt::gray));
         item->setData(Qt::UserRole, r && !r->met);  // violated (read by the tests)
-        item->setToolTip(r ? tr("measured %1 dB at %2 Hz, limit %3 dB")
-                                 .arg(readableNumber(r->value, 4), readableHz(r->atHz, fs, 5),
-                                      readableNumber(r->limit, 4))
+        item->setToolTip(r ? tr("%1: worst %2 dB at %3 Hz, limit %4 dB")
+                                 .arg(readoutText(*r, fs), readableNumber(r->value, 4),
+                                      readableHz(r->atHz, fs, 5), readableNumber(r->limit, 4))
                            : QString());
     }
     showReadout(m_amp.readout, resultNamed("maxAmplification"), fs);

@@ -102,7 +102,7 @@ void TestRequirementsPanel::violatedRequirementTurnsRedWhenAlphaMoves() {
     QVERIFY2(worst > -20, qPrintable(QString::number(worst)));  // the oracle: violated
     QVERIFY(rowViolated(0));
     QTableWidgetItem* readout = table()->item(0, RequirementsPanel::kReadout);
-    QVERIFY2(readout->text().startsWith("violated by"), qPrintable(readout->text()));
+    QVERIFY2(readout->text().startsWith("violated "), qPrintable(readout->text()));
     QCOMPARE(readout->foreground().color(), QColor(0xd6, 0x27, 0x28));
     // The evaluator's worst value agrees with the dense grid (it refines beyond it).
     const waterbed::RequirementResult& r = m_doc->requirementsReport().results.at(0);
