@@ -200,16 +200,16 @@ QWidget* RequirementsPanel::buildGlobals() {
     auto* w = new QWidget();
     auto* grid = new QGridLayout(w);
     grid->setContentsMargins(0, 0, 0, 0);
+    // Each verdict under its field: the panel stays as narrow as the Q filter's rows.
     int row = 0;
     for (const Global& g : {m_amp, m_sens, m_robust}) {
         grid->addWidget(g.on, row, 0);
-        grid->addWidget(g.value, row, 1);
-        grid->addWidget(g.readout, row, 2);
-        ++row;
+        grid->addWidget(g.value, row++, 1);
+        grid->addWidget(g.readout, row++, 0, 1, 2);
     }
-    grid->addWidget(m_stable, row, 0, 1, 2);
-    grid->addWidget(m_stableReadout, row, 2);
-    grid->setColumnStretch(2, 1);
+    grid->addWidget(m_stable, row++, 0, 1, 2);
+    grid->addWidget(m_stableReadout, row, 0, 1, 2);
+    grid->setColumnStretch(0, 1);
     return w;
 }
 
@@ -218,7 +218,9 @@ QWidget* RequirementsPanel::buildTune() {
     auto* l = new QVBoxLayout(w);
     l->setContentsMargins(0, 0, 0, 0);
     auto* free = new QHBoxLayout();
-    free->addWidget(new QLabel(tr("Free: alpha and")));
+    auto* freeLabel = new QLabel(tr("Free:"));
+    freeLabel->setToolTip(tr("Alpha is always free; m and the bands stay."));
+    free->addWidget(freeLabel);
     m_freeBeta = new QCheckBox(tr("beta"));
     m_freeG = new QCheckBox(tr("g"));
     m_freeEta = new QCheckBox(tr("eta"));

@@ -37,6 +37,7 @@ private slots:
     void tuneAppliesOneUndoStepAndUndoRestores();
     void cancelledTuneChangesNothing();
     void infeasibleTuneShowsTheCertificate();
+    void readmeTourStep();
 
 private:
     RequirementsPanel* panel() const { return m_dut->findChild<RequirementsPanel*>(); }
@@ -278,6 +279,33 @@ void TestRequirementsPanel::infeasibleTuneShowsTheCertificate() {
     QVERIFY2(text->text().startsWith("Infeasible"), qPrintable(text->text()));
     QVERIFY2(text->text().contains("proven infeasible"), qPrintable(text->text()));
     QVERIFY(!text->property("feasible").toBool());
+}
+
+// README tour step 8, in the window, as it is written there.
+void TestRequirementsPanel::readmeTourStep() {
+    QTest::mouseClick(m_dut->findChild<QPushButton*>(QStringLiteral("addRequirement")),
+                      Qt::LeftButton);
+    settleRequirements();
+    table()->item(0, RequirementsPanel::kWidth)->setData(Qt::EditRole, 4.0);
+    settleRequirements();
+    m_dut->findChild<QCheckBox*>(QStringLiteral("maxAmplificationOn"))->setChecked(true);
+    m_dut->findChild<QDoubleSpinBox*>(QStringLiteral("maxAmplification"))->setValue(3);
+    settleRequirements();
+    QCOMPARE(m_doc->project().requirements.bands.at(0),
+             (BandRequirement{100, 20, 4, waterbed::RequirementResponse::OneMinusZmQ}));
+    QCOMPARE(table()->item(0, RequirementsPanel::kReadout)->text(),
+             QStringLiteral("violated 8.15 dB"));
+    // The oracle: the dense grid's worst value over 98-102 Hz is 20 - 8.15 dB short.
+    QVERIFY(std::abs(worstDbOver(*m_doc, 98, 102) - (-20 + 8.15)) < 0.005);
+    QCOMPARE(m_dut->findChild<ElidingLabel*>(QStringLiteral("requirementsStatus"))->fullText(),
+             QStringLiteral("requirements: 1 of 2 met; worst bands[0] by 8.15 dB at 98 Hz"));
+    QSignalSpy done(panel(), &RequirementsPanel::tuneFinished);
+    QTest::mouseClick(m_dut->findChild<QPushButton*>(QStringLiteral("tuneButton")), Qt::LeftButton);
+    QVERIFY(done.wait(20000));
+    settleRequirements();
+    QVERIFY2(std::abs(m_doc->project().design.alpha - 0.94332) < 5e-6,
+             qPrintable(QString::number(m_doc->project().design.alpha, 'g', 10)));
+    QVERIFY(worstDbOver(*m_doc, 98, 102) <= -20 + 1e-9);
 }
 
 QTEST_MAIN(TestRequirementsPanel)
