@@ -90,7 +90,10 @@ PlotsWidget::PlotsWidget(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     });
     refresh();
     refreshReadout();
-    new RequirementMasks(m_sPlot, m_doc, this);  // issue 16: the requirements on the plot
+    new RequirementMasks(m_sPlot, m_doc, this);  // issue 16: the requirements on the plots
+    auto* masks = new RequirementMasks(m_wPlot, m_doc, this, kLn10Over20, false);
+    connect(this, &PlotsWidget::waterbedDbChanged, masks,
+            [masks](bool db) { masks->setUnit(db ? 1.0 : kLn10Over20); });
 }
 
 void PlotsWidget::createPlots() {

@@ -58,17 +58,25 @@ const QColor kRed(214, 39, 40);
 
 }  // namespace
 
-RequirementMasks::RequirementMasks(PlotView* plot, DesignDocument* doc, QObject* parent)
+RequirementMasks::RequirementMasks(PlotView* plot, DesignDocument* doc, QObject* parent,
+                                   double unit, bool withS)
     : QObject(parent),
       m_plot(plot),
       m_doc(doc),
       m_forbidden(maskArea(plot, tr("requirement (forbidden)"), QColor(127, 127, 127, 60),
-                           QColor(127, 127, 127), 1.0)) {
+                           QColor(127, 127, 127), 1.0)),
+      m_unit(unit),
+      m_withS(withS) {
     connect(doc, &DesignDocument::requirementsChanged, this, &RequirementMasks::refresh);
     refresh();
 }
 
-QList<MaskSegment> RequirementMasks::segments(const DesignDocument& doc) {
+void RequirementMasks::setUnit(double unit) {
+    m_unit = unit;
+    refresh();
+}
+
+QList<MaskSegment> RequirementMasks::segments(const DesignDocument& doc, bool withS) {
     const Requirements& req = doc.project().requirements;
     const std::vector<double>& hz = doc.responses().hz;
     QList<MaskSegment> out;
@@ -85,17 +93,20 @@ QList<MaskSegment> RequirementMasks::segments(const DesignDocument& doc) {
                     std::min(req.amplificationHiHz.value_or(hi), hi), *req.maxAmplificationDb,
                     false});
     }
-    if (req.maxSensitivityDb) {
+    if (req.maxSensitivityDb && withS) {
         out.append({lo, hi, *req.maxSensitivityDb, true});
     }
     out.erase(std::remove_if(out.begin(), out.end(),
-                             [](const MaskSegment& s) { return !(s.hiHz > s.loHz); }),
+                             [withS](const MaskSegment& s) {
+                                 return !(s.hiHz > s.loHz) || (s.onS && !withS);
+                             }),
               out.end());
     return out;
 }
 
 void RequirementMasks::refresh() {
-    const QList<MaskSegment> segs = segments(*m_doc);
+    const QList<MaskSegment> segs = segments(*m_doc, m_withS);
+    const double u = m_unit;
     // Forbidden: above the lowest limit that covers each stretch between breakpoints.
     std::vector<double> cuts;
     for (const MaskSegment& s : segs) {
@@ -113,8 +124,8 @@ void RequirementMasks::refresh() {
                 limit = std::min(limit, s.limitDb);
             }
         }
-        top << QPointF(a, kTop) << QPointF(b, kTop);
-        bottom << QPointF(a, limit) << QPointF(b, limit);
+        top << QPointF(a, kTop * u) << QPointF(b, kTop * u);
+        bottom << QPointF(a, limit * u) << QPointF(b, limit * u);
     }
     m_forbidden->upperSeries()->replace(top);
     m_forbidden->lowerSeries()->replace(bottom);
@@ -132,8 +143,8 @@ void RequirementMasks::refresh() {
         const auto add = [&](double x) {
             const double y = curveAt(r.hz, db, x);
             violated = violated || y > s.limitDb;
-            up << QPointF(x, std::max(y, s.limitDb));
-            low << QPointF(x, s.limitDb);
+            up << QPointF(x, std::max(y, s.limitDb) * u);
+            low << QPointF(x, s.limitDb * u);
         };
         add(s.loHz);
         for (auto it = std::upper_bound(r.hz.begin(), r.hz.end(), s.loHz);

@@ -28,8 +28,14 @@ struct MaskSegment {
 class RequirementMasks : public QObject {
     Q_OBJECT
 public:
-    /// Adds the two areas to `plot` (which must outlive this) and follows `doc`.
-    RequirementMasks(PlotView* plot, DesignDocument* doc, QObject* parent = nullptr);
+    /// Adds the areas to `plot` (which must outlive this) and follows `doc`. `unit` scales dB to
+    /// the plot's values (ln 10 / 20 for the waterbed plot in ln); `withS`: also the
+    /// requirements on |S| (the waterbed plot shows only |1 - z^-m Q|).
+    RequirementMasks(PlotView* plot, DesignDocument* doc, QObject* parent = nullptr,
+                     double unit = 1.0, bool withS = true);
+    /// The waterbed plot switched between ln and dB.
+    void setUnit(double unit);
+    PlotView* plot() const { return m_plot; }
 
     /// Redraws from the document's requirements and responses.
     void refresh();
@@ -37,14 +43,17 @@ public:
     QAreaSeries* forbidden() const { return m_forbidden; }
 
     /// The segments of the document's requirements (bands clipped to the plotted range).
-    static QList<MaskSegment> segments(const DesignDocument& doc);
-    /// The greatest height (dB) of the red area: > 0 where a curve enters a forbidden region.
+    static QList<MaskSegment> segments(const DesignDocument& doc, bool withS);
+    /// The greatest height of the red areas in the plot's unit: > 0 where a curve enters a
+    /// forbidden region.
     double violatedHeightDb() const;
 
 private:
     PlotView* m_plot;
     DesignDocument* m_doc;
     QAreaSeries* m_forbidden;
+    double m_unit;
+    bool m_withS;
     QList<QAreaSeries*> m_violated;  // the first violatedCount() are in use
 };
 

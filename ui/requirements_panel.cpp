@@ -288,7 +288,7 @@ void RequirementsPanel::connectGlobals() {
 }
 
 EditResult RequirementsPanel::send(const Requirements& next, const QString& label) {
-    const EditResult result = m_doc->setRequirements(next, label);
+    EditResult result = m_doc->setRequirements(next, label);
     if (result) {
         m_message->hide();
     } else {

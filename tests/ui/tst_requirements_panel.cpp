@@ -56,6 +56,14 @@ private:
         QVERIFY(m_doc->setRequirements(r, QStringLiteral("test")));
         settleRequirements();
     }
+    RequirementMasks* masksOn(const char* plotName) const {
+        for (RequirementMasks* m : m_dut->plots()->findChildren<RequirementMasks*>()) {
+            if (m->plot() == plot(plotName)) {
+                return m;
+            }
+        }
+        return nullptr;
+    }
     bool rowViolated(int row) const {
         return table()->item(row, RequirementsPanel::kReadout)->data(Qt::UserRole).toBool();
     }
@@ -85,9 +93,11 @@ double worstDbOver(const DesignDocument& doc, double lo, double hi) {
 void TestRequirementsPanel::violatedRequirementTurnsRedWhenAlphaMoves() {
     QVERIFY(m_doc->setAlpha(0.9));
     require(100, 20, 4);
-    auto* masks = m_dut->plots()->findChild<RequirementMasks*>();
-    QVERIFY(masks);
+    RequirementMasks* masks = masksOn("sensitivityPlot");
+    RequirementMasks* waterbed = masksOn("waterbedPlot");
+    QVERIFY(masks && waterbed);
     QCOMPARE(table()->rowCount(), 1);
+    QCOMPARE(waterbed->violatedHeightDb(), 0.0);
     QVERIFY(worstDbOver(*m_doc, 98, 102) < -20);  // the oracle: met
     QVERIFY(!rowViolated(0));
     QVERIFY(table()->item(0, RequirementsPanel::kReadout)->text().startsWith("met"));
@@ -112,6 +122,12 @@ void TestRequirementsPanel::violatedRequirementTurnsRedWhenAlphaMoves() {
     // The red area reaches from the limit up to the curve: its height is the violation.
     QVERIFY2(std::abs(masks->violatedHeightDb() - (worst + 20)) < 0.1,
              qPrintable(QString::number(masks->violatedHeightDb())));
+    // The waterbed plot in ln: the same violation in nepers, in dB after the switch.
+    constexpr double kNeperPerDb = 2.302585092994046 / 20;
+    QVERIFY(std::abs(waterbed->violatedHeightDb() - (worst + 20) * kNeperPerDb) <
+            0.1 * kNeperPerDb);
+    m_dut->plots()->setWaterbedDb(true);
+    QVERIFY(std::abs(waterbed->violatedHeightDb() - (worst + 20)) < 0.1);
 }
 
 void TestRequirementsPanel::statusBarCountsTheRequirementsMet() {
@@ -198,8 +214,7 @@ void TestRequirementsPanel::globalRequirementReadout() {
              qPrintable(QStringLiteral("%1 vs %2").arg(cap.value).arg(peakDb)));
     QVERIFY(std::abs(cap.marginDb - (0.3 - peakDb)) < 1e-3);
     QVERIFY(readout->property("violated").toBool());
-    auto* masks = m_dut->plots()->findChild<RequirementMasks*>();
-    QVERIFY(masks->violatedHeightDb() > 0.1);
+    QVERIFY(masksOn("sensitivityPlot")->violatedHeightDb() > 0.1);
     box->setValue(1.0);
     settleRequirements();
     QVERIFY2(readout->text().startsWith("met, margin 0.5"), qPrintable(readout->text()));
