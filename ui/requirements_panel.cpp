@@ -205,11 +205,62 @@ QWidget* RequirementsPanel::buildGlobals() {
     for (const Global& g : {m_amp, m_sens, m_robust}) {
         grid->addWidget(g.on, row, 0);
         grid->addWidget(g.value, row++, 1);
+        if (g.value == m_amp.value) {
+            grid->addWidget(buildRange(), row++, 0, 1, 2);
+        }
         grid->addWidget(g.readout, row++, 0, 1, 2);
     }
     grid->addWidget(m_stable, row++, 0, 1, 2);
     grid->addWidget(m_stableReadout, row, 0, 1, 2);
     grid->setColumnStretch(0, 1);
+    return w;
+}
+
+QWidget* RequirementsPanel::buildRange() {
+    // The cap's optional range [lo, hi] Hz (absent: all of [0, fs/2]).
+    m_rangeOn = new QCheckBox(tr("only over"));
+    m_rangeOn->setObjectName(QStringLiteral("amplificationRangeOn"));
+    m_rangeOn->setToolTip(tr("Cap the amplification over [lo, hi] Hz only (needs the cap)."));
+    m_rangeLo = new NumberBox(6);
+    m_rangeLo->setObjectName(QStringLiteral("amplificationLoHz"));
+    m_rangeHi = new NumberBox(6);
+    m_rangeHi->setObjectName(QStringLiteral("amplificationHiHz"));
+    auto* w = new QWidget();
+    auto* l = new QHBoxLayout(w);
+    l->setContentsMargins(16, 0, 0, 0);
+    l->addWidget(m_rangeOn);
+    l->addWidget(m_rangeLo, 1);
+    l->addWidget(new QLabel(tr("to")));
+    l->addWidget(m_rangeHi, 1);
+    l->addWidget(new QLabel(tr("Hz")));
+    const auto apply = [this] {
+        Requirements r = m_doc->project().requirements;
+        if (m_rangeOn->isChecked()) {
+            r.amplificationLoHz = m_rangeLo->value();
+            r.amplificationHiHz = m_rangeHi->value();
+        } else {
+            r.amplificationLoHz.reset();
+            r.amplificationHiHz.reset();
+        }
+        send(r, tr("Set the amplification cap's range"));
+    };
+    connect(m_rangeOn, &QCheckBox::toggled, this, [this, apply](bool on) {
+        if (on && m_rangeHi->value() <= m_rangeLo->value()) {
+            const QSignalBlocker b1(m_rangeLo);
+            const QSignalBlocker b2(m_rangeHi);
+            m_rangeLo->setValue(0);
+            m_rangeHi->setValue(m_doc->project().design.fs / 2);
+        }
+        apply();
+    });
+    for (NumberBox* box : {m_rangeLo, m_rangeHi}) {
+        box->setKeyboardTracking(false);
+        connect(box, &QDoubleSpinBox::valueChanged, this, [this, apply] {
+            if (m_rangeOn->isChecked()) {
+                apply();
+            }
+        });
+    }
     return w;
 }
 
@@ -262,6 +313,10 @@ void RequirementsPanel::connectGlobals() {
         const auto apply = [this, g, field, label] {
             Requirements r = m_doc->project().requirements;
             r.*field = g.on->isChecked() ? std::optional<double>(g.value->value()) : std::nullopt;
+            if (!r.maxAmplificationDb) {  // the range belongs to the cap
+                r.amplificationLoHz.reset();
+                r.amplificationHiHz.reset();
+            }
             send(r, label);
         };
         connect(g.on, &QCheckBox::toggled, this, [g, initial, apply](bool on) {
@@ -409,6 +464,19 @@ void RequirementsPanel::sync() {
         g.value->setEnabled(v.has_value());
     };
     showGlobal(m_amp, req.maxAmplificationDb);
+    {
+        const QSignalBlocker b1(m_rangeOn);
+        const QSignalBlocker b2(m_rangeLo);
+        const QSignalBlocker b3(m_rangeHi);
+        m_rangeOn->setChecked(req.amplificationLoHz.has_value());
+        m_rangeOn->setEnabled(req.maxAmplificationDb.has_value());
+        if (req.amplificationLoHz) {
+            m_rangeLo->setValue(*req.amplificationLoHz);
+            m_rangeHi->setValue(*req.amplificationHiHz);
+        }
+        m_rangeLo->setEnabled(req.amplificationLoHz.has_value());
+        m_rangeHi->setEnabled(req.amplificationLoHz.has_value());
+    }
     showGlobal(m_sens, req.maxSensitivityDb);
     showGlobal(m_robust, req.minRobustMargin);
     {

@@ -50,6 +50,7 @@ private:
     };
     QWidget* buildTable();
     QWidget* buildGlobals();
+    QWidget* buildRange();
     QWidget* buildTune();
     Global addGlobal(const QString& name, const QString& label, const QString& tip, int digits);
     void connectGlobals();
@@ -69,6 +70,9 @@ private:
     QPushButton* m_add;
     QPushButton* m_remove;
     Global m_amp{}, m_sens{}, m_robust{};
+    QCheckBox* m_rangeOn;
+    NumberBox* m_rangeLo;
+    NumberBox* m_rangeHi;
     QCheckBox* m_stable;
     QLabel* m_stableReadout;
     QLabel* m_message;

@@ -218,9 +218,31 @@ void TestRequirementsPanel::globalRequirementReadout() {
     box->setValue(1.0);
     settleRequirements();
     QVERIFY2(readout->text().startsWith("met, margin 0.5"), qPrintable(readout->text()));
+    // Over 50-1250 Hz only: the peak there (the preset's is at 0 Hz) against a dense grid.
+    auto* rangeOn = m_dut->findChild<QCheckBox*>(QStringLiteral("amplificationRangeOn"));
+    QVERIFY(rangeOn && rangeOn->isEnabled());
+    rangeOn->setChecked(true);
+    m_dut->findChild<QDoubleSpinBox*>(QStringLiteral("amplificationLoHz"))->setValue(50);
+    settleRequirements();
+    QCOMPARE(*m_doc->project().requirements.amplificationLoHz, 50.0);
+    QCOMPARE(*m_doc->project().requirements.amplificationHiHz, 1250.0);
+    const waterbed::RequirementResult& ranged = m_doc->requirementsReport().results.at(0);
+    const waterbed::QDesign q = waterbed::QDesign::design(m_doc->project().design);
+    double dense = -1e9;
+    for (int k = 0; k <= 20000; ++k) {
+        const double hz = 50 + 1200.0 * k / 20000;
+        dense = std::max(dense, 20 * std::log10(std::abs(q.oneMinusZmQ(
+                                         2 * std::numbers::pi * hz / m_doc->project().design.fs))));
+    }
+    QVERIFY2(ranged.value >= dense - 1e-9 && ranged.value < dense + 1e-3,
+             qPrintable(QStringLiteral("%1 vs %2").arg(ranged.value).arg(dense)));
+    QVERIFY(ranged.value < peakDb);
+    // Switching the cap off takes its range with it (the core refuses a range without a cap).
     on->setChecked(false);
     settleRequirements();
     QVERIFY(!m_doc->project().requirements.maxAmplificationDb);
+    QVERIFY(!m_doc->project().requirements.amplificationLoHz);
+    QVERIFY(!rangeOn->isEnabled());
 }
 
 void TestRequirementsPanel::tuneAppliesOneUndoStepAndUndoRestores() {
