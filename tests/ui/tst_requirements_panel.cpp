@@ -38,6 +38,7 @@ private slots:
     void cancelledTuneChangesNothing();
     void infeasibleTuneShowsTheCertificate();
     void readmeTourStep();
+    void loopRequirementsFromTheWorker();
 
 private:
     RequirementsPanel* panel() const { return m_dut->findChild<RequirementsPanel*>(); }
@@ -343,6 +344,30 @@ void TestRequirementsPanel::readmeTourStep() {
     QVERIFY2(std::abs(m_doc->project().design.alpha - 0.94332) < 5e-6,
              qPrintable(QString::number(m_doc->project().design.alpha, 'g', 10)));
     QVERIFY(worstDbOver(*m_doc, 98, 102) <= -20 + 1e-9);
+}
+
+// The requirements that need the loop are evaluated on the document's worker in the window;
+// their verdicts arrive and agree with the loop analysis (analyzeLoop, its own grid).
+void TestRequirementsPanel::loopRequirementsFromTheWorker() {
+    m_dut->findChild<QCheckBox*>(QStringLiteral("minRobustMarginOn"))->setChecked(true);
+    m_dut->findChild<QCheckBox*>(QStringLiteral("closedLoopStableOn"))->setChecked(true);
+    settleRequirements();
+    m_doc->waitForAnalysis();
+    const waterbed::RequirementsReport& rep = m_doc->requirementsReport();
+    QCOMPARE(rep.results.size(), std::size_t{2});
+    const waterbed::RequirementResult& robust = rep.results[0];
+    QCOMPARE(robust.name, std::string("minRobustMargin"));
+    // The analysis' robust margin is max |Q (P Phat^-1 - 1)| / |1 + P C| (0.0197, README).
+    const double ratio = m_doc->analysis().robustMargin.value;
+    QVERIFY2(std::abs(robust.marginDb - 20 * std::log10(0.9 / ratio)) < 0.01,
+             qPrintable(QStringLiteral("%1 vs %2").arg(robust.marginDb).arg(ratio)));
+    const waterbed::RequirementResult& stable = rep.results[1];
+    QVERIFY(std::abs(stable.value - m_doc->analysis().maxPoleRadius) < 1e-9);
+    QVERIFY(stable.met);
+    auto* readout = m_dut->findChild<QLabel*>(QStringLiteral("minRobustMarginReadout"));
+    QVERIFY2(readout->text().startsWith("met, margin 33."), qPrintable(readout->text()));
+    auto* status = m_dut->findChild<ElidingLabel*>(QStringLiteral("requirementsStatus"));
+    QCOMPARE(status->fullText(), QStringLiteral("requirements: 2 of 2 met"));
 }
 
 QTEST_MAIN(TestRequirementsPanel)
