@@ -26,6 +26,7 @@
 #include "ui/edit_result.h"
 #include "ui/implementation_panel.h"
 #include "ui/number_box.h"
+#include "ui/requirements_panel.h"
 
 namespace waterbed::ui {
 
@@ -174,7 +175,8 @@ DesignPanel::DesignPanel(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     layout->addWidget(buildBands());
     layout->addWidget(buildQFilter());
     layout->addWidget(buildFixedZeros());
-    layout->addWidget(new ImplementationPanel(doc));
+    layout->addWidget(new RequirementsPanel(doc));    // issue 16
+    layout->addWidget(new ImplementationPanel(doc));  // issue 17
     layout->addStretch();
     connectEdits();
     // Controls always show the document, except a field holding a refused entry: that keeps what

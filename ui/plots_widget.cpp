@@ -25,6 +25,7 @@
 #include "ui/design_document.h"
 #include "ui/number_format.h"
 #include "ui/plot_helper.h"
+#include "ui/requirement_masks.h"
 
 namespace waterbed::ui {
 
@@ -90,6 +91,10 @@ PlotsWidget::PlotsWidget(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     });
     refresh();
     refreshReadout();
+    new RequirementMasks(m_sPlot, m_doc, this);  // issue 16: the requirements on the plots
+    auto* masks = new RequirementMasks(m_wPlot, m_doc, this, kLn10Over20, false);
+    connect(this, &PlotsWidget::waterbedDbChanged, masks,
+            [masks](bool db) { masks->setUnit(db ? 1.0 : kLn10Over20); });
 }
 
 void PlotsWidget::createPlots() {

@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// The requirements of issue 16 drawn on the sensitivity plot the way Control System Designer
+/// draws bounds: each band requirement forbids the region above -A dB over [hz - W/2, hz + W/2]
+/// (for |1 - z^-m Q| or |S|), the amplification cap the region above X dB over its range, the
+/// peak-|S| cap the region above Y dB; shaded grey with a grey outline (a 4 Hz band is a pixel or
+/// two wide on the log axis), and a violated requirement is filled red between its limit and
+/// the curve, outlined in red (one area per violated requirement, made as needed).
+
+#include <QColor>
+#include <QList>
+#include <QObject>
+#include <QPointF>
+
+class QAreaSeries;
+
+namespace waterbed::ui {
+
+class DesignDocument;
+class PlotView;
+
+/// One forbidden region: the response must stay at or below `limitDb` over [loHz, hiHz].
+struct MaskSegment {
+    double loHz = 0, hiHz = 0, limitDb = 0;
+    bool onS = false;  ///< |S| with the DOB; else |1 - z^-m Q|
+};
+
+class RequirementMasks : public QObject {
+    Q_OBJECT
+public:
+    /// Adds the areas to `plot` (which must outlive this) and follows `doc`. `unit` scales dB to
+    /// the plot's values (ln 10 / 20 for the waterbed plot in ln); `withS`: also the
+    /// requirements on |S| (the waterbed plot shows only |1 - z^-m Q|).
+    RequirementMasks(PlotView* plot, DesignDocument* doc, QObject* parent = nullptr,
+                     double unit = 1.0, bool withS = true);
+    /// The waterbed plot switched between ln and dB.
+    void setUnit(double unit);
+    PlotView* plot() const { return m_plot; }
+
+    /// Redraws from the document's requirements and responses.
+    void refresh();
+
+    QAreaSeries* forbidden() const { return m_forbidden; }
+
+    /// The segments of the document's requirements (bands clipped to the plotted range).
+    static QList<MaskSegment> segments(const DesignDocument& doc, bool withS);
+    /// The greatest height of the red areas in the plot's unit: > 0 where a curve enters a
+    /// forbidden region.
+    double violatedHeightDb() const;
+
+private:
+    PlotView* m_plot;
+    DesignDocument* m_doc;
+    QAreaSeries* m_forbidden;
+    double m_unit;
+    bool m_withS;
+    QList<QAreaSeries*> m_violated;  // the first violatedCount() are in use
+};
+
+}  // namespace waterbed::ui
