@@ -468,14 +468,20 @@ void PlotView::applyAreaBrush(const Area& a) {
     // Translucent, so the grid shows through; while drafting, the same colour pre-mixed with the
     // background: a translucent fill is blended span by span and split across the thread pool
     // (see applyPalette), about 1 ms per frame in bench-ui.
-    constexpr double kOpacity = 0.35;
     QColor c = a.fill;
     if (m_draft) {
-        c = mixColors(palette().color(QPalette::Base), a.fill, kOpacity);
+        c = mixColors(palette().color(QPalette::Base), a.fill, a.opacity);
     } else {
-        c.setAlphaF(static_cast<float>(kOpacity));
+        c.setAlphaF(static_cast<float>(a.opacity));
     }
     a.series->setBrush(c);
+}
+
+void PlotView::trackArea(QAreaSeries* area, const QColor& fill) {
+    QColor opaque = fill;
+    opaque.setAlpha(255);
+    m_areas.append({area, opaque, fill.alphaF()});
+    applyAreaBrush(m_areas.constLast());
 }
 
 void PlotView::setDraft(bool on) {

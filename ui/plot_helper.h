@@ -56,6 +56,9 @@ public:
 
     /// Adds a filled area between two curves at setup (drawn below series added later).
     QAreaSeries* addArea(const QString& name, const QColor& fill);
+    /// An area series added by hand (a requirement mask) fills with `fill` (its alpha is the
+    /// opacity) and, like addArea's, opaque pre-mixed while drafting.
+    void trackArea(QAreaSeries* area, const QColor& fill);
 
     /// Frequency range in Hz; with the log scale lo > 0 is required (clamped to a tiny positive
     /// value otherwise) and exact powers of ten are widened slightly so their tick is drawn.
@@ -140,7 +143,8 @@ private:
 
     struct Area {
         QAreaSeries* series;
-        QColor fill;
+        QColor fill;  ///< opaque
+        double opacity = 0.35;
     };
     void applyAreaBrush(const Area& a);
     QList<Area> m_areas;

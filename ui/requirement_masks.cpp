@@ -43,7 +43,7 @@ QAreaSeries* maskArea(PlotView* plot, const QString& name, const QColor& fill,
     area->setLowerSeries(new QLineSeries(area));
     area->setName(name);
     area->setPen(QPen(outline, width));
-    area->setBrush(fill);
+    plot->trackArea(area, fill);  // drafted like the plot's own areas during a drag
     plot->chart()->addSeries(area);
     area->attachAxis(plot->frequencyAxis());
     area->attachAxis(plot->valueAxis());

@@ -321,7 +321,8 @@ void TestPlotView::draftDuringAGestureOnly() {
     };
     const QList<PlotView*> views = m_dut->plots()->plots();
     QVERIFY(views.size() == 4);
-    QCOMPARE(areaAlphas().size(), 2);
+    // attenuation, amplification and the requirement masks (issue 16; hidden without requirements)
+    QVERIFY(areaAlphas().size() >= 2);
     const auto check = [&](bool draft) {
         for (PlotView* v : views) {
             QCOMPARE(v->draft(), draft);
