@@ -12,8 +12,8 @@
 #include "core/frf.h"
 #include "core/loop_model.h"
 #include "core/plant.h"
-#include "core/requirements.h"
 #include "core/quantize.h"
+#include "core/requirements.h"
 
 namespace waterbed {
 
