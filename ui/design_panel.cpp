@@ -8,14 +8,12 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QLineEdit>
 #include <QLocale>
 #include <QMenu>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
-#include <QStyledItemDelegate>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -35,9 +33,6 @@ namespace {
 constexpr double kLogOneMinusAlphaHi = -0.5228787452803376;  // log10(0.3)
 constexpr double kLogOneMinusAlphaLo = -4.0;                 // log10(1e-4)
 
-/// Item data role of a band / fixed-zero cell holding a refused entry (issue 12 item 6).
-constexpr int kRefusedRole = Qt::UserRole + 1;
-
 NumberBox* spinBox(int digits, double step, const QString& suffix, const QString& tip) {
     auto* s = new NumberBox(digits);
     s->setSingleStep(step);
@@ -47,49 +42,6 @@ NumberBox* spinBox(int digits, double step, const QString& suffix, const QString
     s->setAccelerated(true);
     return s;
 }
-
-/// Band frequencies are shown and edited in the shortest text that reads back exactly, so opening
-/// an editor and leaving it never rounds a band (the default double editor keeps 2 decimals).
-class BandDelegate : public QStyledItemDelegate {
-public:
-    using QStyledItemDelegate::QStyledItemDelegate;
-
-    QString displayText(const QVariant& value, const QLocale& locale) const override {
-        bool ok = false;
-        const double v = value.toDouble(&ok);
-        if (!ok) {
-            return value.toString();
-        }
-        // People read "17.9997", not "17.999658047061516" (issue 12 item 9); the editor holds
-        // the exact value.
-        Q_UNUSED(locale);
-        return displayNumber(v, 6);
-    }
-    QWidget* createEditor(QWidget* parent, const QStyleOptionViewItem&,
-                          const QModelIndex&) const override {
-        auto* e = new QLineEdit(parent);
-        e->setFrame(false);
-        return e;
-    }
-    void setEditorData(QWidget* editor, const QModelIndex& index) const override {
-        static_cast<QLineEdit*>(editor)->setText(QString::number(
-            index.data(Qt::EditRole).toDouble(), 'g', QLocale::FloatingPointShortest));
-    }
-    void setModelData(QWidget* editor, QAbstractItemModel* model,
-                      const QModelIndex& index) const override {
-        const QString text = static_cast<QLineEdit*>(editor)->text().trimmed();
-        bool ok = false;
-        double v = QLocale().toDouble(text, &ok);
-        if (!ok) {
-            v = QLocale::c().toDouble(text, &ok);
-        }
-        // Unreadable text is dropped (the band keeps its value); range checks are the core's.
-        // A refused entry is set again (its cell shows it and says why).
-        if (ok && (v != index.data(Qt::EditRole).toDouble() || index.data(kRefusedRole).toBool())) {
-            model->setData(index, v, Qt::EditRole);
-        }
-    }
-};
 
 }  // namespace
 
@@ -196,7 +148,7 @@ QWidget* DesignPanel::buildBands() {
     m_bands->setHorizontalHeaderLabels({tr("Centre frequency (Hz)")});
     m_bands->horizontalHeader()->setStretchLastSection(true);
     m_bands->verticalHeader()->setDefaultSectionSize(m_bands->fontMetrics().height() + 8);
-    m_bands->setItemDelegate(new BandDelegate(m_bands));
+    m_bands->setItemDelegate(new ExactNumberDelegate(m_bands));
     m_bands->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_bands->setSelectionMode(QAbstractItemView::SingleSelection);
     m_bands->setToolTip(
@@ -297,7 +249,7 @@ QWidget* DesignPanel::buildFixedZeros() {
     m_zeros->horizontalHeader()->setStretchLastSection(true);
     m_zeros->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_zeros->verticalHeader()->setDefaultSectionSize(m_zeros->fontMetrics().height() + 8);
-    m_zeros->setItemDelegate(new BandDelegate(m_zeros));
+    m_zeros->setItemDelegate(new ExactNumberDelegate(m_zeros));
     m_zeros->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_zeros->setSelectionMode(QAbstractItemView::SingleSelection);
     m_zeros->setToolTip(
@@ -463,7 +415,7 @@ void DesignPanel::syncBands() {
     if (m_bandsMessage->isHidden()) {
         for (int i = 0; i < m_bands->rowCount(); ++i) {
             if (QTableWidgetItem* item = m_bands->item(i, 0)) {
-                item->setData(kRefusedRole, false);
+                item->setData(kRefusedCellRole, false);
             }
         }
     }
@@ -475,7 +427,7 @@ void DesignPanel::syncBands() {
             item = new QTableWidgetItem();
             m_bands->setItem(i, 0, item);
         }
-        if (item->data(kRefusedRole).toBool()) {
+        if (item->data(kRefusedCellRole).toBool()) {
             continue;  // keeps the refused entry until the document changes
         }
         const double hz = d.bandsHz[static_cast<std::size_t>(i)];
@@ -536,7 +488,7 @@ void DesignPanel::onFixedZeroEdited(int row, int column) {
         // Keeps the entry, marked, and says why (issue 12 item 6).
         const QSignalBlocker b(m_zeros);
         QTableWidgetItem* item = m_zeros->item(row, column);
-        item->setData(kRefusedRole, true);
+        item->setData(kRefusedCellRole, true);
         item->setToolTip(r.refusal());
         item->setBackground(QColor(255, 214, 214));
         m_zerosMessage->setText(r.refusal());
@@ -588,7 +540,7 @@ void DesignPanel::onBandEdited(int row) {
         // Keeps the entry, marked, and says why with the allowed range (issue 12 item 6).
         const QSignalBlocker b(m_bands);
         QTableWidgetItem* cell = m_bands->item(row, 0);
-        cell->setData(kRefusedRole, true);
+        cell->setData(kRefusedCellRole, true);
         cell->setToolTip(r.refusal());
         cell->setBackground(QColor(255, 214, 214));
         m_bandsMessage->setText(r.refusal());

@@ -168,4 +168,41 @@ QLabel* messageLabel(const QString& name) {
     return l;
 }
 
+QString ExactNumberDelegate::displayText(const QVariant& value, const QLocale& locale) const {
+    bool ok = false;
+    const double v = value.toDouble(&ok);
+    if (!ok) {
+        return value.toString();
+    }
+    // People read "17.9997", not "17.999658047061516" (issue 12 item 9); the editor holds the
+    // exact value.
+    Q_UNUSED(locale);
+    return displayNumber(v, 6);
+}
+
+QWidget* ExactNumberDelegate::createEditor(QWidget* parent, const QStyleOptionViewItem&,
+                                           const QModelIndex&) const {
+    auto* e = new QLineEdit(parent);
+    e->setFrame(false);
+    return e;
+}
+
+void ExactNumberDelegate::setEditorData(QWidget* editor, const QModelIndex& index) const {
+    static_cast<QLineEdit*>(editor)->setText(
+        QString::number(index.data(Qt::EditRole).toDouble(), 'g', QLocale::FloatingPointShortest));
+}
+
+void ExactNumberDelegate::setModelData(QWidget* editor, QAbstractItemModel* model,
+                                       const QModelIndex& index) const {
+    const QString text = static_cast<QLineEdit*>(editor)->text().trimmed();
+    bool ok = false;
+    double v = QLocale().toDouble(text, &ok);
+    if (!ok) {
+        v = QLocale::c().toDouble(text, &ok);
+    }
+    if (ok && (v != index.data(Qt::EditRole).toDouble() || index.data(kRefusedCellRole).toBool())) {
+        model->setData(index, v, Qt::EditRole);
+    }
+}
+
 }  // namespace waterbed::ui

@@ -7,6 +7,7 @@
 
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QStyledItemDelegate>
 
 namespace waterbed::ui {
 
@@ -41,5 +42,24 @@ QString displayNumber(double v, int digits = 6);
 /// The red, selectable, word-wrapped line under a group that names a refused entry (the field
 /// and the allowed range); hidden until there is one. `name` is its object name.
 QLabel* messageLabel(const QString& name);
+
+/// Item data role of a table cell holding a refused entry (issue 12 item 6).
+constexpr int kRefusedCellRole = Qt::UserRole + 1;
+
+/// Number cells of a table (bands, fixed zeros, requirements) shown in displayNumber's text and
+/// edited in the shortest text that reads back exactly, so opening an editor and leaving it never
+/// rounds a value (the default double editor keeps 2 decimals). Unreadable text is dropped (the
+/// cell keeps its value); range checks are the document's. A changed value, or an entry in a cell
+/// marked kRefusedCellRole, is set on the model.
+class ExactNumberDelegate : public QStyledItemDelegate {
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+    QString displayText(const QVariant& value, const QLocale& locale) const override;
+    QWidget* createEditor(QWidget* parent, const QStyleOptionViewItem& option,
+                          const QModelIndex& index) const override;
+    void setEditorData(QWidget* editor, const QModelIndex& index) const override;
+    void setModelData(QWidget* editor, QAbstractItemModel* model,
+                      const QModelIndex& index) const override;
+};
 
 }  // namespace waterbed::ui

@@ -7,11 +7,9 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QLineEdit>
 #include <QLocale>
 #include <QPushButton>
 #include <QSignalBlocker>
-#include <QStyledItemDelegate>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -31,40 +29,6 @@ namespace {
 
 const QColor kMet(0x2c, 0xa0, 0x2c);
 const QColor kViolated(0xd6, 0x27, 0x28);
-
-/// Cells edited as typed text, shown in their shortest exact spelling (as the band table).
-class NumberDelegate : public QStyledItemDelegate {
-public:
-    using QStyledItemDelegate::QStyledItemDelegate;
-    QString displayText(const QVariant& value, const QLocale& locale) const override {
-        bool ok = false;
-        const double v = value.toDouble(&ok);
-        Q_UNUSED(locale);
-        return ok ? displayNumber(v, 6) : value.toString();
-    }
-    QWidget* createEditor(QWidget* parent, const QStyleOptionViewItem&,
-                          const QModelIndex&) const override {
-        auto* e = new QLineEdit(parent);
-        e->setFrame(false);
-        return e;
-    }
-    void setEditorData(QWidget* editor, const QModelIndex& index) const override {
-        static_cast<QLineEdit*>(editor)->setText(QString::number(
-            index.data(Qt::EditRole).toDouble(), 'g', QLocale::FloatingPointShortest));
-    }
-    void setModelData(QWidget* editor, QAbstractItemModel* model,
-                      const QModelIndex& index) const override {
-        const QString text = static_cast<QLineEdit*>(editor)->text().trimmed();
-        bool ok = false;
-        double v = QLocale().toDouble(text, &ok);
-        if (!ok) {
-            v = QLocale::c().toDouble(text, &ok);
-        }
-        if (ok) {  // the range is the core's to check (a refusal names the field)
-            model->setData(index, v, Qt::EditRole);
-        }
-    }
-};
 
 /// The table's short verdict: "met +3.2 dB" / "violated 4.1 dB" (the rest in its tool tip).
 QString shortReadout(const RequirementResult& r) {
@@ -141,7 +105,7 @@ QWidget* RequirementsPanel::buildTable() {
     m_table->horizontalHeader()->setSectionResizeMode(kReadout, QHeaderView::Stretch);
     m_table->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 10);
-    m_table->setItemDelegate(new NumberDelegate(m_table));
+    m_table->setItemDelegate(new ExactNumberDelegate(m_table));
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setSelectionMode(QAbstractItemView::SingleSelection);
     m_table->setToolTip(
