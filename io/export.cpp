@@ -242,6 +242,97 @@ QByteArray renderMatlab(const ExportBundle& b) {
     return QByteArray::fromStdString(s);
 }
 
+const ExportFilter* findFilter(const ExportBundle& b, const std::string& id) {
+    for (const ExportFilter& f : b.filters) {
+        if (f.id == id) {
+            return &f;
+        }
+    }
+    return nullptr;
+}
+
+/// The DOB step in Python (issue 17), for a quantized double or float32 bundle: the filters as
+/// realised (sections with a0 = 1 and a separate output gain, as the C step runs them) and a
+/// class doing one step per call in the dtype it is given, every operation in that dtype.
+constexpr const char* kPythonDobStep = R"PY(
+
+class Dob:
+    """One step of the fixed DOB of O Fig. 1 / 7 per call, as the exported C step runs it:
+    d_r = z^-m Phat^-1 y - z^-m u, d_hat = Q d_r, u = u_c - d_hat (for m = 0:
+    d_r = Phat^-1 y - (u_c - d_hat(k-1))). Each filter is its cascade of sections
+    [b0, b1, b2, 1, a1, a2] in direct form II transposed (direct form I if dob_df1), then its
+    output gain. dtype=np.float32 runs every operation in single precision, as on the target."""
+
+    def __init__(self, dtype=np.float64):
+        self.t = dtype
+        self.q_sec = q_sections.astype(dtype)
+        self.inv_sec = zm_phat_inv_sections.astype(dtype)
+        self.q_g = dtype(q_gain)
+        self.inv_g = dtype(zm_phat_inv_gain)
+        self.q_st = np.zeros((len(self.q_sec), 4), dtype=dtype)
+        self.inv_st = np.zeros((len(self.inv_sec), 4), dtype=dtype)
+        self.u_hist = [dtype(0)] * max(dob_delay, 1)
+        self.dhat = dtype(0)
+
+    def _cascade(self, sec, st, g, x):
+        for i in range(len(sec)):
+            b0, b1, b2, _, a1, a2 = sec[i]
+            s = st[i]
+            if dob_df1:
+                y = b0 * x + b1 * s[0] + b2 * s[1] - a1 * s[2] - a2 * s[3]
+                s[1] = s[0]
+                s[0] = x
+                s[3] = s[2]
+                s[2] = y
+            else:
+                y = b0 * x + s[0]
+                s[0] = b1 * x - a1 * y + s[1]
+                s[1] = b2 * x - a2 * y
+            x = y
+        return g * x
+
+    def step(self, y, uc):
+        """y: the measured output, uc: the baseline controller's output; returns u."""
+        y, uc = self.t(y), self.t(uc)
+        inv_y = self._cascade(self.inv_sec, self.inv_st, self.inv_g, y)
+        if dob_delay == 0:
+            dr = inv_y - (uc - self.dhat)
+        else:
+            dr = inv_y - self.u_hist[-1]
+        self.dhat = self._cascade(self.q_sec, self.q_st, self.q_g, dr)
+        u = uc - self.dhat
+        self.u_hist = [u] + self.u_hist[:-1]
+        return u
+)PY";
+
+std::string pythonDobStep(const ExportBundle& b) {
+    const ExportFilter* q = findFilter(b, "q");
+    const ExportFilter* inv = findFilter(b, "nominalInverse");
+    if (!b.implementation || b.implementation->arithmetic == Arithmetic::Fixed || !q || !inv ||
+        !q->quantized || !inv->quantized) {
+        return {};
+    }
+    std::string s = "\n# The DOB's filters as realised in " + arithmeticLabel(*b.implementation) +
+                    " (the C step's form): gain * prod(sections),\n# rows [b0, b1, b2, 1, a1, "
+                    "a2] with the gain NOT folded in; run the sections in this order.\n";
+    for (const ExportFilter* f : {q, inv}) {
+        s += f->snakeName + "_sections = np.array([\n";
+        for (const QuantizedSection& sec : f->quantized->sections) {
+            s += "    [" + joinRow(sec.row, ", ") + "],\n";
+        }
+        if (f->quantized->sections.empty()) {
+            s += "    [1.0, 0.0, 0.0, 1.0, 0.0, 0.0],\n";
+        }
+        s += "], dtype=float)\n";
+        s += f->snakeName + "_gain = " + exact(f->quantized->gain) + "\n";
+    }
+    s += "dob_delay = " + std::to_string(b.dobDelay) + "  # m of d_r = z^-m Phat^-1 y - z^-m u\n";
+    s += std::string("dob_df1 = ") +
+         (b.implementation->structure == SectionStructure::Df1 ? "True" : "False") +
+         "  # sections in direct form I (else II transposed)\n";
+    return s + kPythonDobStep;
+}
+
 QByteArray renderPython(const ExportBundle& b) {
     std::string s = headerComment(b, "# ");
     s += "\nimport numpy as np\n\n";
@@ -260,16 +351,8 @@ QByteArray renderPython(const ExportBundle& b) {
     }
     s += "\n# Q in SciPy layout: scipy.signal.sosfilt(sos, x), scipy.signal.sosfreqz(sos, fs=fs)\n";
     s += "sos = q_sos\n";
+    s += pythonDobStep(b);
     return QByteArray::fromStdString(s);
-}
-
-const ExportFilter* findFilter(const ExportBundle& b, const std::string& id) {
-    for (const ExportFilter& f : b.filters) {
-        if (f.id == id) {
-            return &f;
-        }
-    }
-    return nullptr;
 }
 
 /// One realised filter as `static const T name_sec[N][5]` ({b0, b1, b2, a1, a2}) and its gain.

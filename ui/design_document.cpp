@@ -347,6 +347,7 @@ void DesignDocument::recomputeImplementation() {
     m_impl.reset();
     m_implQDb.clear();
     m_implOmDb.clear();
+    m_implSDb.clear();
     const std::optional<ImplementationSpec>& spec = m_state.project.implementation;
     if (!spec) {
         return;
@@ -370,13 +371,26 @@ void DesignDocument::recomputeImplementation() {
     }
     const std::vector<double>& hz = m_responses.hz;
     const int m = loop.q.spec().m;
+    // The DOB realises z^-m Phat^-1 too: quantized when the report has it (it does whenever the
+    // loop has a nominal inverse), else the exact one.
+    const auto inv =
+        std::find_if(m_impl->filters.begin(), m_impl->filters.end(),
+                     [](const QuantizedFilter& f) { return f.id == "nominalInverse"; });
     m_implQDb.resize(hz.size());
     m_implOmDb.resize(hz.size());
+    m_implSDb.resize(hz.size());
     for (std::size_t i = 0; i < hz.size(); ++i) {
         const double w = 2.0 * std::numbers::pi * hz[i] / loop.fs;
-        const cplx qv = q->evalW(w);
+        const cplx x = std::polar(1.0, -w);
+        const cplx qv = q->evalX(x);
+        const cplx zmq = std::polar(1.0, -w * m) * qv;
+        const cplx p = loop.plant.evalX(x);
+        const cplx pn = inv != m_impl->filters.end() ? inv->evalX(x) : loop.zmPhatInv.evalX(x);
         m_implQDb[i] = toDb(std::abs(qv));
-        m_implOmDb[i] = toDb(std::abs(1.0 - std::polar(1.0, -w * m) * qv));
+        m_implOmDb[i] = toDb(std::abs(1.0 - zmq));
+        // Y eq. (9), as core/responses: S = (1 - z^-m Q) / (1 + P C + Q (z^-m Phat^-1) P - z^-m Q).
+        m_implSDb[i] =
+            toDb(std::abs((1.0 - zmq) / (1.0 + p * loop.controller.evalX(x) + qv * pn * p - zmq)));
     }
 }
 

@@ -69,6 +69,8 @@ public:
     /// empty without an implementation or in double.
     const std::vector<double>& implementationQDb() const { return m_implQDb; }
     const std::vector<double>& implementationOmDb() const { return m_implOmDb; }
+    /// |S| with the DOB (Y eq. 9) with the quantized Q and z^-m Phat^-1, dB, on responses().hz.
+    const std::vector<double>& implementationSDb() const { return m_implSDb; }
     /// -3 dB width (Hz) of the prototype notch at the first band for the current alpha
     /// (alphaToWidthHz); nullopt without bands.
     std::optional<double> notchWidthHz() const;
@@ -191,7 +193,7 @@ private:
     LoopAnalysis m_analysis;
     std::vector<std::string> m_warnings;
     std::optional<ImplementationReport> m_impl;
-    std::vector<double> m_implQDb, m_implOmDb;
+    std::vector<double> m_implQDb, m_implOmDb, m_implSDb;
     bool m_pending = false;
     double m_lastRecomputeMs = 0;
     bool m_async = false;

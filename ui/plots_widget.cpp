@@ -115,6 +115,7 @@ void PlotsWidget::createPlots() {
     m_bS = m_sPlot->addSeries(tr("B: |S|"), kPurple, Qt::DashLine);
     m_bOm = m_sPlot->addSeries(tr("B: |1 - z^-m Q|"), kPurple, Qt::DotLine);
     m_implOm = m_sPlot->addSeries(tr("|1 - z^-m Q| quantized"), kBrown, Qt::DashDotLine);
+    m_implS = m_sPlot->addSeries(tr("|S| quantized"), kBrown, Qt::DotLine);
 
     // Linear frequency: the Bode integral is over w, so equal areas mean equal integrals.
     m_wPlot = new PlotView(tr("Waterbed"), tr("ln |1 - z^-m Q|"), Scale::Linear);
@@ -371,9 +372,10 @@ void PlotsWidget::refresh() {
 void PlotsWidget::refreshImplementation(double unit) {
     const std::vector<double>& qDb = m_doc->implementationQDb();
     const std::vector<double>& omDb = m_doc->implementationOmDb();
+    const std::vector<double>& sDb = m_doc->implementationSDb();
     const std::vector<double>& hz = m_doc->responses().hz;
     const bool on = !qDb.empty() && qDb.size() == hz.size() && m_doc->implementation();
-    for (QLineSeries* s : {m_implQ, m_implOm, m_implLnOm}) {
+    for (QLineSeries* s : {m_implQ, m_implOm, m_implS, m_implLnOm}) {
         s->setVisible(on);
     }
     if (!on) {
@@ -383,10 +385,12 @@ void PlotsWidget::refreshImplementation(double unit) {
     const QString label = QString::fromStdString(m_doc->implementation()->label);
     m_implQ->setName(tr("%1: |Q|").arg(label));
     m_implOm->setName(tr("%1: |1 - z^-m Q|").arg(label));
+    m_implS->setName(tr("%1: |S|").arg(label));
     m_implLnOm->setName(m_waterbedDb ? tr("%1: |1 - z^-m Q| (dB)").arg(label)
                                      : tr("%1: ln |1 - z^-m Q|").arg(label));
     m_qPlot->setData(m_implQ, hz, qDb, kDbLo, kDbHi);
     m_sPlot->setData(m_implOm, hz, omDb, kDbLo, kDbHi);
+    m_sPlot->setData(m_implS, hz, sDb, kDbLo, kDbHi);
     std::vector<double> ln(omDb.size());
     std::transform(omDb.begin(), omDb.end(), ln.begin(), [unit](double db) { return db * unit; });
     m_wPlot->setData(m_implLnOm, hz, ln, kDbLo * unit, kDbHi * unit);

@@ -82,6 +82,7 @@ private:
     // The quantized design's curves (issue 17), shown when the project has an implementation.
     QLineSeries* m_implQ;
     QLineSeries* m_implOm;
+    QLineSeries* m_implS;
     QLineSeries* m_implLnOm;
     QScatterSeries* m_worst;
     QCheckBox* m_dbBox;

@@ -329,3 +329,110 @@ int main(void) {
 }
 
 }  // namespace waterbed::io
+
+namespace waterbed::io {
+namespace {
+
+/// The loop of `driver` in Python: plant and controller in float64 DF2T, the exported module's
+/// Dob in the dtype given (argv[3]); d from a file, one y per line.
+constexpr const char* kPythonLoop = R"PY(
+import importlib.util, sys
+import numpy as np
+spec = importlib.util.spec_from_file_location("exported", sys.argv[1])
+m = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(m)
+pb, pa, cb, ca = ([float(v) for v in line.split()] for line in open(sys.argv[2]).read().split("\n")[:4])
+dtype = {"float64": np.float64, "float32": np.float32}[sys.argv[3]]
+d = [float(v) for v in open(sys.argv[4]).read().split()]
+def df2t(b, a, s, x):
+    y = b[0] * x + s[0]
+    for i in range(len(b) - 1):
+        s[i] = (s[i + 1] if i + 2 < len(b) else 0.0) + b[i + 1] * x - a[i + 1] * y
+    return y
+sp, sc = [0.0] * len(pb), [0.0] * len(cb)
+dob = m.Dob(dtype)
+out = []
+for dk in d:
+    y = sp[0] + dk
+    uc = df2t(cb, ca, sc, -y)
+    u = dob.step(y, uc)
+    assert type(u) is dtype, type(u)
+    df2t(pb, pa, sp, float(u))
+    out.append(repr(y))
+print("\n".join(out))
+)PY";
+
+std::vector<double> runPythonLoop(const DobCase& s, const char* dtype) {
+    const auto line = [](const std::vector<double>& v) {
+        std::string t;
+        for (double x : v) {
+            t += shortestDouble(x) + " ";
+        }
+        return t + "\n";
+    };
+    std::string d;
+    for (double v : s.loop.d) {
+        d += shortestDouble(v) + "\n";
+    }
+    EXPECT_TRUE(test::writeFile(s.dir.filePath("loop.py"), kPythonLoop));
+    EXPECT_TRUE(
+        test::writeFile(s.dir.filePath("loop.txt"),
+                        QByteArray::fromStdString(line(s.loop.plant.b) + line(s.loop.plant.a) +
+                                                  line(s.loop.ctrl.b) + line(s.loop.ctrl.a))));
+    EXPECT_TRUE(test::writeFile(s.dir.filePath("d.txt"), QByteArray::fromStdString(d)));
+    const test::ProcessResult r = test::runProgram(
+        QStringLiteral(WATERBED_TEST_PYTHON),
+        {s.dir.filePath("loop.py"), s.dir.filePath("dob.py"), s.dir.filePath("loop.txt"),
+         QString::fromLatin1(dtype), s.dir.filePath("d.txt")});
+    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+    std::vector<double> y;
+    for (const QByteArray& l : r.out.split('\n')) {
+        if (!l.isEmpty()) {
+            y.push_back(l.toDouble());
+        }
+    }
+    EXPECT_EQ(y.size(), s.loop.d.size());
+    return y;
+}
+
+void writePythonExport(const DobCase& s, const std::string& arith) {
+    ImplementationSpec spec = s.report.spec;
+    EXPECT_EQ(arithmeticLabel(spec), arith);
+    ExportBundle b = makeExportBundle("wafer-stage", s.built.loop.q, s.built.inverse, {});
+    quantizeBundle(b, s.report);
+    const QByteArray text = renderExport(b, ExportFormat::Python);
+    EXPECT_TRUE(text.contains("class Dob:"));
+    EXPECT_TRUE(text.contains("q_gain = "));
+    EXPECT_TRUE(test::writeFile(s.dir.filePath("dob.py"), text));
+}
+
+}  // namespace
+
+/// The Python export's Dob in float64 is the core's loop (the same operations in the same order).
+TEST(ExportDob, PythonDoubleStepAgreesWithTheCoreLoop) {
+    DobCase s("double");
+    writePythonExport(s, "double");
+    const std::vector<double> ref = coreRun(s.loop, s.dob);
+    const std::vector<double> y = runPythonLoop(s, "float64");
+    ASSERT_EQ(y.size(), ref.size());
+    EXPECT_LE(maxDiff(y, ref), 1e-9 * maxAbs(ref));
+}
+
+/// The Python export's Dob with np.float32 does every DOB operation in single precision, in the
+/// C step's order: it is the C float step to the bit (x86-64, no FMA contraction in C99 mode), so
+/// the C test's round-off bound against the core's double loop holds for it as well.
+TEST(ExportDob, PythonFloat32StepIsTheCFloatStep) {
+    DobCase s("float32");
+    writePythonExport(s, "float32");
+    const std::vector<double> ref = coreRun(s.loop, s.dob);
+    const std::vector<double> y = runPythonLoop(s, "float32");
+    ASSERT_EQ(y.size(), ref.size());
+    EXPECT_GT(maxDiff(y, ref), 0.0);  // single precision did run
+    const CRun c = compileAndRun(QStringLiteral(WATERBED_TEST_CC), s.dir, s.loop);
+    ASSERT_TRUE(c.ok);
+    EXPECT_EQ(maxDiff(y, c.y), 0.0);
+    std::printf("python float32: max |y_py - y_core| = %.3g, max |y_py - y_C| = %.3g\n",
+                maxDiff(y, ref), maxDiff(y, c.y));
+}
+
+}  // namespace waterbed::io

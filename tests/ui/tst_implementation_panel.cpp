@@ -55,6 +55,7 @@ void TestImplementationPanel::float32IsOneUndoStepAndDrawsTheQuantizedCurves() {
     // The legend names the arithmetic, on all three plots.
     for (const auto& [name, title] :
          {std::pair{"qPlot", "float32: |Q|"}, std::pair{"sensitivityPlot", "float32: |1 - z^-m Q|"},
+          std::pair{"sensitivityPlot", "float32: |S|"},
           std::pair{"waterbedPlot", "float32: ln |1 - z^-m Q|"}}) {
         QLineSeries* s = seriesOf(plot(name), QLatin1String(title));
         QVERIFY2(s, title);
@@ -79,6 +80,23 @@ void TestImplementationPanel::float32IsOneUndoStepAndDrawsTheQuantizedCurves() {
         }
     }
     QVERIFY(compared > 100);
+    // |S| with the DOB (Y eq. 9) from the float32 Q and inverse: the double design's |S| to a hair
+    // away from the notches, and not the |1 - z^-m Q| curve drawn beside it.
+    const std::vector<double>& sq = m_doc->implementationSDb();
+    QCOMPARE(sq.size(), r.sDb.size());
+    int sCompared = 0, differsFromOm = 0;
+    for (std::size_t i = 0; i < sq.size(); ++i) {
+        QVERIFY(std::isfinite(sq[i]));
+        if (r.omDb[i] > -20.0) {
+            QVERIFY2(std::abs(sq[i] - r.sDb[i]) < 0.01,
+                     qPrintable(
+                         QStringLiteral("%1 Hz: %2 vs %3").arg(r.hz[i]).arg(sq[i]).arg(r.sDb[i])));
+            ++sCompared;
+        }
+        differsFromOm += std::abs(sq[i] - r.omDb[i]) > 1.0 ? 1 : 0;
+    }
+    QVERIFY(sCompared > 100);
+    QVERIFY(differsFromOm > 100);
     auto* report = m_dut->findChild<QLabel*>(QStringLiteral("implReport"));
     QVERIFY(report->isVisible());
     QVERIFY2(report->text().contains(QStringLiteral("notch moved")), qPrintable(report->text()));
@@ -114,6 +132,7 @@ void TestImplementationPanel::sixteenBitsOfTheClusterAreWarnedAbout() {
     auto* report = m_dut->findChild<QLabel*>(QStringLiteral("implReport"));
     QVERIFY(report->text().contains(QStringLiteral("#c0392b")));  // the warning, in red
     QVERIFY(seriesOf(plot("qPlot"), QStringLiteral("Q16 auto: |Q|"))->isVisible());
+    QVERIFY(seriesOf(plot("sensitivityPlot"), QStringLiteral("Q16 auto: |S|"))->isVisible());
 }
 
 void TestImplementationPanel::aFractionLengthThatCannotHoldIsRefused() {
