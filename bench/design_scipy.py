@@ -9,9 +9,16 @@ and, when given the C++ benchmark's JSON (`design_bench --benchmark_format=json 
 ratio; then the same for the Diophantine solve alone (np.linalg.solve on the Sylvester matrix
 against `diophantineOnly`, core/diophantine.h).
 
+With `--bench PATH/design_bench` both sides run in one process tree, interleaved: ROUNDS rounds
+(default 5), each one run of the C++ benchmark (its CPU time per iteration) followed by the
+SciPy timing (CPU time, time.process_time), so both see the same load of a shared machine; the
+medians are over all rounds.
+
 usage: python3 bench/design_scipy.py [b.json]
+       python3 bench/design_scipy.py --bench build/bench/design_bench [ROUNDS]
 """
 import json
+import subprocess
 import sys
 import time
 
@@ -77,12 +84,15 @@ def run(nbands, points):
     return out
 
 
+CLOCK = time.perf_counter
+
+
 def median_time(nbands, points, reps=200):
     times = []
     for _ in range(reps):
-        t0 = time.perf_counter()
+        t0 = CLOCK()
         run(nbands, points)
-        times.append(time.perf_counter() - t0)
+        times.append(CLOCK() - t0)
     return float(np.median(times))
 
 
@@ -90,10 +100,47 @@ def median_design_time(nbands, reps=2000):
     freqs = [20.0 + 95.0 * i for i in range(nbands)]
     times = []
     for _ in range(reps):
-        t0 = time.perf_counter()
+        t0 = CLOCK()
         design(freqs, 0.99)
-        times.append(time.perf_counter() - t0)
+        times.append(CLOCK() - t0)
     return float(np.median(times))
+
+
+def interleaved(bench, rounds):
+    """Medians of both sides over `rounds` interleaved rounds, CPU time."""
+    global CLOCK
+    CLOCK = time.process_time
+    cpp = {}
+    py = {}
+    for r in range(rounds):
+        out = subprocess.run([bench, "--benchmark_format=json",
+                              "--benchmark_filter=designAndResponses|diophantineOnly|designOnly"],
+                             check=True, capture_output=True, text=True).stdout
+        for b in json.loads(out)["benchmarks"]:
+            cpp.setdefault(b["name"], []).append(
+                b["cpu_time"] * {"us": 1e-6, "ms": 1e-3, "ns": 1e-9}[b["time_unit"]])
+            if b["name"].startswith("designAndResponses/"):
+                cpp.setdefault(b["name"] + ":points", []).append(int(b.get("gridPoints", 2500)))
+        for n in (1, 5, 10):
+            pts = cpp.get(f"designAndResponses/{n}:points", [2500])[-1]
+            py.setdefault(("run", n), []).append(median_time(n, pts, 100))
+        for n in (1, 5, 10, 24):
+            py.setdefault(("design", n), []).append(median_design_time(n, 500))
+    med = lambda v: float(np.median(v))
+    print(f"{rounds} interleaved rounds, CPU time; load before/after: see uptime")
+    print(f"{'bands':>5} {'scipy median (ms)':>18} {'waterbed median (ms)':>21} {'ratio':>7}")
+    for n in (1, 5, 10):
+        ts, tc = med(py[("run", n)]), med(cpp[f"designAndResponses/{n}"])
+        print(f"{n:>5} {ts * 1e3:>18.3f} {tc * 1e3:>21.3f} {ts / tc:>7.2f}")
+    print()
+    print("Diophantine solve alone (numpy: dense Sylvester solve; waterbed: core/diophantine)")
+    print(f"{'bands':>5} {'numpy median (us)':>18} {'waterbed median (us)':>21} {'ratio':>7}")
+    for n in (1, 5, 10, 24):
+        ts, tc = med(py[("design", n)]), med(cpp[f"diophantineOnly/{n}"])
+        print(f"{n:>5} {ts * 1e6:>18.2f} {tc * 1e6:>21.2f} {ts / tc:>7.2f}")
+    print()
+    print("waterbed designOnly (us): " + ", ".join(
+        f"{n} bands {med(cpp[f'designOnly/{n}']) * 1e6:.1f}" for n in (1, 5, 10)))
 
 
 def cpp_medians(benchmarks, prefix):
@@ -108,6 +155,9 @@ def cpp_medians(benchmarks, prefix):
 
 
 def main():
+    if len(sys.argv) > 2 and sys.argv[1] == "--bench":
+        interleaved(sys.argv[2], int(sys.argv[3]) if len(sys.argv) > 3 else 5)
+        return
     benchmarks = []
     if len(sys.argv) > 1:
         with open(sys.argv[1]) as f:

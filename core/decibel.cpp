@@ -23,7 +23,10 @@ double normToDb(cplx v) {
     if (!std::isfinite(n)) {
         return kDbCeil;
     }
-    return std::clamp(10.0 * std::log10(n), kDbFloor, kDbCeil);
+    // 10 log10 n as (10 / ln 10) ln n: glibc's log10 is a log and a correction, twice the cost,
+    // for a difference of an ulp or two.
+    constexpr double k10OverLn10 = 4.3429448190325182765;
+    return std::clamp(k10OverLn10 * std::log(n), kDbFloor, kDbCeil);
 }
 
 void unwrapRadToDegInPlace(std::vector<double>& v) {

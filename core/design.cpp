@@ -556,10 +556,15 @@ template <class BandValue>
 cplx QDesign::evalOneMinus(const BandValue& bandValue, cplx x) const {
     const int m = m_spec.m;
     const std::size_t n = m_w.size();
-    cplx rho = 1.0;  // A_beta / A_alpha
+    // A_beta / A_alpha as the ratio of the two products (one division instead of one per band;
+    // every band factor is at most 4 in modulus and at least (1 - r)^2, so neither product leaves
+    // the double range for 24 bands).
+    cplx pb = 1.0, pa = 1.0;
     for (std::size_t i = 0; i < n; ++i) {
-        rho *= divFast(bandValue(m_spec.beta, i), bandValue(m_spec.alpha, i));
+        pb *= bandValue(m_spec.beta, i);
+        pa *= bandValue(m_spec.alpha, i);
     }
+    const cplx rho = divFast(pb, pa);
     // Y eq. (12): 1 - z^-m Q0 = K A_beta / A_alpha; O eq. (14) for multi-Q.
     const cplx u0 = m_spec.method == Method::Direct ? m_k.evalX(x) * rho : oneMinusPow(rho, m);
     const double g = m_spec.g;
@@ -567,11 +572,11 @@ cplx QDesign::evalOneMinus(const BandValue& bandValue, cplx x) const {
         return (1.0 - g) + g * u0;
     }
     // 1 - g (1 - u0)(1 - eta rho1) = (1 - g) + g [u0 + eta rho1 - u0 eta rho1], rho1 = A_1/A_alpha.
-    cplx rho1 = 1.0;
+    cplx p1 = 1.0;
     for (std::size_t i = 0; i < n; ++i) {
-        rho1 *= divFast(bandValue(1.0, i), bandValue(m_spec.alpha, i));
+        p1 *= bandValue(1.0, i);
     }
-    const cplx e = *m_spec.eta * rho1;
+    const cplx e = *m_spec.eta * divFast(p1, pa);
     return (1.0 - g) + g * (u0 + e - u0 * e);
 }
 
@@ -583,45 +588,92 @@ cplx QDesign::oneMinusZmQX(cplx x) const {
         x);
 }
 
-cplx QDesign::oneMinusZmQ(double w) const {
+void QDesign::unitCircleAngles(double w, UnitCircleAngles& a) const {
     // Per band, the two angles t1 = w_i - w and t2 = -(w_i + w) enter only through sin(t/2) and
     // sin(t). Away from the notch (|t1| > kDirectSin) and from Nyquist they come from
     // angle-addition formulas on precomputed sin/cos(w_i/2) (no cancellation there, and no libm
     // calls); close to the notch sin is called directly, so the relative accuracy at the notch is
-    // kept.
-    constexpr std::size_t kMax = kMaxBands;
-    // The addition formulas carry an absolute error of ~2 eps in sin(t), i.e. a relative error of
-    // ~2 eps / |t| in a factor with r = 1; 0.01 rad bounds it by 5e-14. Closer to the notch sin
-    // is called directly.
+    // kept. The addition formulas carry an absolute error of ~2 eps in sin(t), i.e. a relative
+    // error of ~2 eps / |t| in a factor with r = 1; 0.01 rad bounds it by 5e-14.
     constexpr double kDirectSin = 0.01;
-    std::array<double, kMax> sh1{}, s1{}, sh2{}, s2{};
     const double sw = std::sin(0.5 * w), cw = std::cos(0.5 * w);
+    // x = e^{-jw} from the half angle: cos w = 1 - 2 sin^2(w/2), sin w = 2 sin(w/2) cos(w/2).
+    a.x = cplx(1.0 - 2.0 * sw * sw, -2.0 * sw * cw);
     for (std::size_t i = 0; i < m_w.size(); ++i) {
         const double si = m_sinHalf[i], ci = m_cosHalf[i];
         const double t1 = m_w[i] - w;
         if (std::abs(t1) < kDirectSin) {
-            sh1[i] = std::sin(0.5 * t1);
-            s1[i] = std::sin(t1);
+            a.sh1[i] = std::sin(0.5 * t1);
+            a.s1[i] = std::sin(t1);
         } else {
-            sh1[i] = si * cw - ci * sw;
-            s1[i] = 2.0 * sh1[i] * (ci * cw + si * sw);
+            a.sh1[i] = si * cw - ci * sw;
+            a.s1[i] = 2.0 * a.sh1[i] * (ci * cw + si * sw);
         }
         if (m_w[i] + w > 2.0 * std::numbers::pi - kDirectSin) {
             const double t2 = -(m_w[i] + w);
-            sh2[i] = std::sin(0.5 * t2);
-            s2[i] = std::sin(t2);
+            a.sh2[i] = std::sin(0.5 * t2);
+            a.s2[i] = std::sin(t2);
         } else {
-            sh2[i] = -(si * cw + ci * sw);
-            s2[i] = 2.0 * sh2[i] * (ci * cw - si * sw);
+            a.sh2[i] = -(si * cw + ci * sw);
+            a.s2[i] = 2.0 * a.sh2[i] * (ci * cw - si * sw);
         }
     }
+}
+
+cplx QDesign::oneMinusZmQ(double w) const {
+    UnitCircleAngles a;
+    unitCircleAngles(w, a);
+    return oneMinusZmQ(a);
+}
+
+cplx QDesign::oneMinusZmQ(const UnitCircleAngles& a) const {
     return evalOneMinus(
-        [&](double r, std::size_t i) {
-            const cplx f1{(1.0 - r) + 2.0 * r * sh1[i] * sh1[i], -r * s1[i]};
-            const cplx f2{(1.0 - r) + 2.0 * r * sh2[i] * sh2[i], -r * s2[i]};
+        [&a](double r, std::size_t i) {
+            const cplx f1{(1.0 - r) + 2.0 * r * a.sh1[i] * a.sh1[i], -r * a.s1[i]};
+            const cplx f2{(1.0 - r) + 2.0 * r * a.sh2[i] * a.sh2[i], -r * a.s2[i]};
             return f1 * f2;
         },
-        std::polar(1.0, -w));
+        a.x);
+}
+
+cplx QDesign::aAlphaW(const UnitCircleAngles& a) const {
+    const double r = m_spec.alpha;
+    cplx p = 1.0;
+    for (std::size_t i = 0; i < m_w.size(); ++i) {
+        const cplx f1{(1.0 - r) + 2.0 * r * a.sh1[i] * a.sh1[i], -r * a.s1[i]};
+        const cplx f2{(1.0 - r) + 2.0 * r * a.sh2[i] * a.sh2[i], -r * a.s2[i]};
+        p *= f1 * f2;
+    }
+    return p;
+}
+
+double QDesign::oneMinusZmQAbs(double w) const {
+    if (m_spec.method != Method::Direct || m_spec.g != 1.0 || m_spec.eta) {
+        return std::abs(oneMinusZmQ(w));
+    }
+    // Y eq. (12): |1 - z^-m Q| = |K| |A_beta| / |A_alpha|, each band factor of A_r on the unit
+    // circle as |1 - r e^{jt}|^2 = (1 - r)^2 + 4 r sin^2(t/2) at t = w_i - w and -(w_i + w):
+    // real arithmetic on the half-angle sines (as unitCircleAngles: angle addition, sin called
+    // directly within 0.01 rad of a notch or of 2 pi, so no cancellation at the notch), one square
+    // root at the end. Only sin(t/2) is needed here, not sin t.
+    constexpr double kDirectSin = 0.01;
+    const double sw = std::sin(0.5 * w), cw = std::cos(0.5 * w);
+    const double al = m_spec.alpha, be = m_spec.beta;
+    const double oa2 = (1.0 - al) * (1.0 - al), ob2 = (1.0 - be) * (1.0 - be);
+    const double a4 = 4.0 * al, b4 = 4.0 * be;
+    double ratio = 1.0;
+    for (std::size_t i = 0; i < m_w.size(); ++i) {
+        const double si = m_sinHalf[i], ci = m_cosHalf[i];
+        const double t1 = m_w[i] - w;
+        const double sh1 = std::abs(t1) < kDirectSin ? std::sin(0.5 * t1) : si * cw - ci * sw;
+        const double sh2 = m_w[i] + w > 2.0 * std::numbers::pi - kDirectSin
+                               ? std::sin(-0.5 * (m_w[i] + w))
+                               : -(si * cw + ci * sw);
+        const double h1 = sh1 * sh1, h2 = sh2 * sh2;
+        ratio *= ((ob2 + b4 * h1) * (ob2 + b4 * h2)) / ((oa2 + a4 * h1) * (oa2 + a4 * h2));
+    }
+    const cplx x(1.0 - 2.0 * sw * sw, -2.0 * sw * cw);
+    return std::sqrt(std::norm(m_k.evalX(x)) * ratio);
 }
 
 // ---- notch width <-> alpha ------------------------------------------------------------------

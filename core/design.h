@@ -5,6 +5,7 @@
 /// Papers: "O" = Chen & Tomizuka, overview of DOB-based adaptive vibration rejection;
 ///         "Y" = Chen, Jiang & Tomizuka, pseudo Youla-Kucera parameterization (waterbed control).
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,8 @@ struct DesignSpec {
 };
 
 constexpr int kMaxBands = 24;
+/// Storage per band of the evaluation scratch (QDesign::UnitCircleAngles).
+constexpr std::size_t kMaxBandsStorage = kMaxBands;
 constexpr int kMaxDelay = 20;
 
 /// Validates every field; @throws InputError naming the field ("design.alpha", ...) and range.
@@ -77,6 +80,22 @@ public:
     cplx oneMinusZmQ(double w) const;
     /// 1 - x^m Q(x) at any complex x = z^-1, structural evaluation.
     cplx oneMinusZmQX(cplx x) const;
+    /// |1 - e^{-jmw} Q(e^{jw})|, the same value as std::abs(oneMinusZmQ(w)); for the direct
+    /// method with g = 1 and no eta in real arithmetic on |K| |A_beta| / |A_alpha| (Y eq. 12), a
+    /// few times cheaper (the tuner's peak and band searches call it thousands of times).
+    double oneMinusZmQAbs(double w) const;
+
+    /// Per-frequency quantities shared by the unit-circle evaluations at one w: x = e^{-jw} and,
+    /// per band, sin(t/2) and sin(t) of t1 = w_i - w and t2 = -(w_i + w) (accurate at the notch).
+    struct UnitCircleAngles {
+        cplx x;
+        std::array<double, kMaxBandsStorage> sh1{}, s1{}, sh2{}, s2{};
+    };
+    void unitCircleAngles(double w, UnitCircleAngles& a) const;
+    /// oneMinusZmQ at the frequency of `a`.
+    cplx oneMinusZmQ(const UnitCircleAngles& a) const;
+    /// A_alpha(e^{jw}) from the band factors at the frequency of `a` (accurate at the notch).
+    cplx aAlphaW(const UnitCircleAngles& a) const;
 
     /// Q as second-order sections: poles from A_alpha (exact), zeros from the numerator.
     const Sos& qSos() const { return m_qSos; }

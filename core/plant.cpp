@@ -49,11 +49,22 @@ NominalInverse nominalInverse(const TransferFunction& plant, double fs, const In
         // inverse denominator of ~3.6e-17 and "peak |S| -142 dB" (issue 15).
         const double w0 = toRad(rule.matchHz, fs);
         const double at = std::abs(plant.num.evalW(w0));
-        double peak = at;
+        // The peak over 4097 points of the upper unit circle, e^{-j pi i / 4096} tabulated once
+        // and |.|^2 compared (a sincos and a hypot per point were a fifth of a project build).
         constexpr int kGrid = 4096;
-        for (int i = 0; i <= kGrid; ++i) {
-            peak = std::max(peak, std::abs(plant.num.evalW(3.14159265358979323846 * i / kGrid)));
+        static const std::vector<cplx> circle = [] {
+            std::vector<cplx> c(kGrid + 1);
+            for (int i = 0; i <= kGrid; ++i) {
+                c[static_cast<std::size_t>(i)] =
+                    std::polar(1.0, -3.14159265358979323846 * i / kGrid);
+            }
+            return c;
+        }();
+        double peak2 = at * at;
+        for (const cplx& x : circle) {
+            peak2 = std::max(peak2, std::norm(plant.num.evalX(x)));
         }
+        const double peak = std::sqrt(peak2);
         if (!(at > rule.minRelativeGain * peak)) {
             char buf[64], tol[32];
             std::snprintf(buf, sizeof buf, "%.3g", peak > 0.0 ? at / peak : 0.0);

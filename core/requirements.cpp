@@ -74,7 +74,7 @@ RequirementResult bandResult(const LoopModel& loop, const BandRequirement& b, st
     if (b.response == RequirementResponse::S) {
         f = [&loop](double w) { return sensitivityMag(loop, w); };
     } else {
-        f = [&loop](double w) { return std::abs(loop.q.oneMinusZmQ(w)); };
+        f = [&loop](double w) { return loop.q.oneMinusZmQAbs(w); };
     }
     const Peak p = intervalPeak(lo, hi, f, fs);
     RequirementResult r;
@@ -191,7 +191,7 @@ Peak peakOneMinusZmQ(const QDesign& q, double loHz, double hiHz) {
     }
     grid.push_back(hi);
     return peakOnGrid(
-        grid, [&q](double w) { return std::abs(q.oneMinusZmQ(w)); }, fs);
+        grid, [&q](double w) { return q.oneMinusZmQAbs(w); }, fs);
 }
 
 RequirementsReport evaluateRequirements(const LoopModel& loop, const Requirements& req) {

@@ -25,11 +25,17 @@ void responsesImpl(const LoopModel& loop, const std::vector<double>& hz, const c
         v->resize(n);
     }
     const int m = loop.q.spec().m;
+    // One set of unit-circle quantities per frequency (x = e^{-jw} and the band half-angle
+    // sines, QDesign::unitCircleAngles) serves Q, 1 - z^-m Q, the plant, the controller and the
+    // nominal inverse: one sincos per point instead of one per filter.
+    QDesign::UnitCircleAngles a;
+    const Sos& qSos = loop.q.qSos();
     for (std::size_t i = 0; i < n; ++i) {
         const double w = toRad(hz[i], loop.fs);
-        const cplx x = std::polar(1.0, -w);
-        const cplx q = loop.q.q(w);
-        const cplx om = loop.q.oneMinusZmQ(w);
+        loop.q.unitCircleAngles(w, a);
+        const cplx x = a.x;
+        const cplx q = qSos.evalX(x);
+        const cplx om = loop.q.oneMinusZmQ(a);
         const cplx p = plant ? plant[i] : loop.plant.evalX(x);
         const cplx c = loop.controller.evalX(x);
         const cplx pn = loop.zmPhatInv.evalX(x);
@@ -38,18 +44,19 @@ void responsesImpl(const LoopModel& loop, const std::vector<double>& hz, const c
         // Y eq. (9): S = (1 - z^-m Q) / (1 + P C + z^-m Q (Phat^-1 P - 1)), with
         // z^-m Q Phat^-1 P = Q (z^-m Phat^-1) P.
         const cplx s = divFast(om, 1.0 + l + q * pn * p - zmq);
+        const double onePlusLDb = normToDb(1.0 + l);
         r.qDb[i] = normToDb(q);
         qPh[i] = safeArg(q);
         r.omDb[i] = normToDb(om);
         omPh[i] = safeArg(om);
-        r.s0Db[i] = -normToDb(1.0 + l);
+        r.s0Db[i] = -onePlusLDb;
         r.sDb[i] = normToDb(s);
         sPh[i] = safeArg(s);
         r.tDb[i] = normToDb(1.0 - s);
         r.lDb[i] = normToDb(l);
         lPh[i] = safeArg(l);
-        // |P Phat^-1 - 1| = |z^-m Phat^-1 P - z^-m| on the unit circle.
-        r.boundDb[i] = normToDb(1.0 + l) - normToDb(pn * p - std::polar(1.0, -m * w));
+        // |P Phat^-1 - 1| = |z^-m Phat^-1 P - z^-m| on the unit circle; z^-m = x^m.
+        r.boundDb[i] = onePlusLDb - normToDb(pn * p - powi(x, m));
     }
     for (auto* v : {&r.qDeg, &r.omDeg, &r.sDeg, &r.lDeg}) {
         unwrapRadToDegInPlace(*v);

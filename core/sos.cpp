@@ -9,6 +9,18 @@
 namespace waterbed {
 
 cplx Sos::evalX(cplx x) const {
+    // The numerator and denominator products, one division at the end (a division per section
+    // was most of the cost of evaluating Q on a grid). Where either product leaves the safe
+    // range of double (many sections of extreme gain) the sections are divided one by one.
+    cplx num = m_gain, den = 1.0;
+    for (const Biquad& s : m_sections) {
+        num *= s.b0 + x * (s.b1 + x * s.b2);
+        den *= s.a0 + x * (s.a1 + x * s.a2);
+    }
+    const double nn = std::norm(num), nd = std::norm(den);
+    if (nd > 1e-280 && nd < 1e280 && (nn == 0.0 || (nn > 1e-280 && nn < 1e280))) {
+        return divFast(num, den);
+    }
     cplx h = m_gain;
     for (const Biquad& s : m_sections) {
         h *= s.evalX(x);

@@ -94,7 +94,7 @@ double bodeIntegralNumeric(const QDesign& q) {
         if (direct) {
             return lnRestDirect(q, half, w);
         }
-        const double v = std::abs(q.oneMinusZmQ(w));
+        const double v = q.oneMinusZmQAbs(w);
         const double l = v > 0 ? std::log(v) : std::log(1e-300);
         return singular ? l - lnA1(half, w) : l;
     };
@@ -144,7 +144,7 @@ double crossing(const std::function<double(double)>& f, double a, double fa, dou
 std::vector<StopBand> stopBands(const QDesign& q, const std::vector<double>& grid,
                                 const std::vector<double>& mag) {
     const double fs = q.spec().fs;
-    auto omMag = [&q](double w) { return std::abs(q.oneMinusZmQ(w)); };
+    auto omMag = [&q](double w) { return q.oneMinusZmQAbs(w); };
     const double thr = std::sqrt(0.5);
     auto edge = [&](std::size_t i) {  // mag[i - 1] and mag[i] on opposite sides of thr
         return crossing([&](double w) { return omMag(w) - thr; }, grid[i - 1], mag[i - 1] - thr,
@@ -212,7 +212,7 @@ WaterbedMetrics designMetrics(const QDesign& q) {
     // DC belongs to the search: for low bands |1 - z^-m Q| often peaks exactly there.
     auto grid = bandRefinedGrid(q.bandsRad(), q.spec().alpha, 1e-5, kPeakGridPoints, true);
     grid.insert(grid.begin(), 0.0);
-    auto omMag = [&q](double w) { return std::abs(q.oneMinusZmQ(w)); };
+    auto omMag = [&q](double w) { return q.oneMinusZmQAbs(w); };
     std::vector<double> mag(grid.size());
     for (std::size_t i = 0; i < grid.size(); ++i) {
         mag[i] = omMag(grid[i]);
