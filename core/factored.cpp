@@ -8,9 +8,20 @@
 namespace waterbed {
 
 cplx FactoredPoly::evalX(cplx x) const {
+    // Factors of degree <= 2 (nearly all of them) by their closed form with real coefficients,
+    // c0 + x (c1 + c2 x): the generic complex Horner loop was a fifth of evaluating the
+    // responses on a grid (plant, controller and inverse at every point).
     cplx v = gain;
     for (const auto& f : factors) {
-        v *= f.evalX(x);
+        const std::vector<double>& c = f.coeffs();
+        if (c.size() == 3) {
+            const cplx t(c[1] + c[2] * x.real(), c[2] * x.imag());
+            v *= c[0] + x * t;
+        } else if (c.size() == 2) {
+            v *= cplx(c[0] + c[1] * x.real(), c[1] * x.imag());
+        } else {
+            v *= f.evalX(x);
+        }
     }
     return v;
 }

@@ -22,8 +22,13 @@ int Polynomial::degree() const {
 }
 
 cplx Polynomial::evalX(cplx x) const {
-    cplx acc = 0.0;
-    for (auto it = m_c.rbegin(); it != m_c.rend(); ++it) {
+    if (m_c.empty()) {
+        return 0.0;
+    }
+    // Horner from the leading coefficient (the first step 0 * x + c_n was a complex product).
+    auto it = m_c.rbegin();
+    cplx acc = *it;
+    for (++it; it != m_c.rend(); ++it) {
         acc = acc * x + *it;
     }
     return acc;
