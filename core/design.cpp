@@ -498,7 +498,7 @@ void validate(const DesignSpec& s) {
     validateFixedZeros(s);
 }
 
-QDesign QDesign::design(const DesignSpec& spec) {
+QDesign QDesign::design(const DesignSpec& spec, DesignParts parts) {
     validate(spec);
     QDesign d;
     d.m_spec = spec;
@@ -544,10 +544,12 @@ QDesign QDesign::design(const DesignSpec& spec) {
     if (spec.method == Method::Direct) {
         d.m_qNum = directNumerator(d, d.m_bqPrime, q.delay);
     }
-    const OneMinusZeros om = oneMinusZeros(d, q.p);
-    auto omFactors = Sos::rootFactors(om.computed);
-    omFactors.insert(omFactors.end(), om.exact.begin(), om.exact.end());
-    d.m_omSos = Sos::fromFactors(omFactors, qPoles, d.oneMinusZmQX(0.0).real());
+    if (parts == DesignParts::All) {
+        const OneMinusZeros om = oneMinusZeros(d, q.p);
+        auto omFactors = Sos::rootFactors(om.computed);
+        omFactors.insert(omFactors.end(), om.exact.begin(), om.exact.end());
+        d.m_omSos = Sos::fromFactors(omFactors, qPoles, d.oneMinusZmQX(0.0).real());
+    }
     d.m_warnings = designWarnings(d);
     return d;
 }

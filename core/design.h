@@ -60,6 +60,16 @@ inline double toHz(double w, double fs) {
     return w * fs / (2.0 * 3.14159265358979323846);
 }
 
+/// What QDesign::design computes besides Q itself.
+enum class DesignParts {
+    All,  ///< everything, including the zeros and sections of 1 - z^-m Q
+    /// No zeros or sections of 1 - z^-m Q (oneMinusZmQSos() and oneMinusZmQZeros() are empty and
+    /// no warning is given about those zeros). Its evaluation (oneMinusZmQ, structural) and Q's
+    /// sections are the same as with All. For the tuner's many evaluations: for g < 1, eta or
+    /// multi-Q those zeros came from a companion matrix and were 70% of a tune (issue 16).
+    Evaluation,
+};
+
 /// The designed Q filter with everything needed to evaluate it accurately.
 ///
 /// 1 - z^-m Q is evaluated structurally from the factored A_beta/A_alpha (Y eq. 12, O eq. 14),
@@ -67,7 +77,7 @@ inline double toHz(double w, double fs) {
 class QDesign {
 public:
     /// Designs Q. @throws InputError for an invalid spec (see validate()).
-    static QDesign design(const DesignSpec& spec);
+    static QDesign design(const DesignSpec& spec, DesignParts parts = DesignParts::All);
 
     const DesignSpec& spec() const { return m_spec; }
 

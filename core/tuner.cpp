@@ -93,7 +93,7 @@ public:
         ++m_evaluations;
         try {
             LoopModel l{m_loop.fs, m_loop.plant, m_loop.controller, m_loop.zmPhatInv,
-                        QDesign::design(c.spec)};
+                        QDesign::design(c.spec, DesignParts::Evaluation)};
             c.report = evaluateRequirements(l, m_bandsOnly);
             const bool cannotWin =
                 !c.report.allMet && m_haveBest && m_best.valid && m_best.report.allMet;

@@ -285,3 +285,36 @@ TEST(Validation, EveryFieldIsCheckedWithItsName) {
     s.fixedZeros = {{FixedZero::Kind::Pair, 1.0, 100.0}};
     expectField(s, "design.fixedZeros");
 }
+
+// The tuner's designs (DesignParts::Evaluation) skip only the zeros of 1 - z^-m Q: Q's sections
+// and the structural 1 - z^-m Q are bit for bit those of the full design, and |1 - z^-m Q| of
+// oneMinusZmQAbs is std::abs(oneMinusZmQ) to rounding, in every family (issue 16 speed).
+TEST(DesignParts, EvaluationDesignsAgreeWithFullOnes) {
+    DesignSpec base;
+    base.fs = 2500.0;
+    base.m = 2;
+    base.bandsHz = {20.0, 115.0, 210.0, 305.0, 1249.0};
+    base.alpha = 0.995;
+    std::vector<DesignSpec> specs(5, base);
+    specs[1].beta = 0.999;
+    specs[2].g = 0.8;
+    specs[3].eta = 0.6;
+    specs[4].method = Method::MultiQ;
+    for (const DesignSpec& s : specs) {
+        const QDesign full = QDesign::design(s);
+        const QDesign light = QDesign::design(s, DesignParts::Evaluation);
+        EXPECT_FALSE(full.oneMinusZmQSos().sections().empty());
+        EXPECT_TRUE(light.oneMinusZmQSos().sections().empty());
+        EXPECT_TRUE(light.oneMinusZmQZeros().empty());
+        ASSERT_EQ(full.qSos().sections().size(), light.qSos().sections().size());
+        EXPECT_EQ(full.qSos().sections(), light.qSos().sections());
+        for (int k = 0; k <= 2000; ++k) {
+            // Log grid plus every band frequency itself (the notch, where beta = 1 gives 0).
+            const double w = k < 2000 ? 1e-4 * std::pow(std::numbers::pi / 1e-4, k / 1999.0)
+                                      : toRad(s.bandsHz[1], s.fs);
+            const cplx a = full.oneMinusZmQ(w), b = light.oneMinusZmQ(w);
+            EXPECT_EQ(a, b) << w;
+            EXPECT_NEAR(light.oneMinusZmQAbs(w), std::abs(a), 4e-15 * std::abs(a) + 1e-300) << w;
+        }
+    }
+}
