@@ -5,6 +5,7 @@
 /// Papers: "O" = Chen & Tomizuka, overview of DOB-based adaptive vibration rejection;
 ///         "Y" = Chen, Jiang & Tomizuka, pseudo Youla-Kucera parameterization (waterbed control).
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,8 @@ struct DesignSpec {
 };
 
 constexpr int kMaxBands = 24;
+/// Storage per band of the evaluation scratch (QDesign::UnitCircleAngles).
+constexpr std::size_t kMaxBandsStorage = kMaxBands;
 constexpr int kMaxDelay = 20;
 
 /// Validates every field; @throws InputError naming the field ("design.alpha", ...) and range.
@@ -57,6 +60,16 @@ inline double toHz(double w, double fs) {
     return w * fs / (2.0 * 3.14159265358979323846);
 }
 
+/// What QDesign::design computes besides Q itself.
+enum class DesignParts {
+    All,  ///< everything, including the zeros and sections of 1 - z^-m Q
+    /// No zeros or sections of 1 - z^-m Q (oneMinusZmQSos() and oneMinusZmQZeros() are empty and
+    /// no warning is given about those zeros). Its evaluation (oneMinusZmQ, structural) and Q's
+    /// sections are the same as with All. For the tuner's many evaluations: for g < 1, eta or
+    /// multi-Q those zeros came from a companion matrix and were 70% of a tune (issue 16).
+    Evaluation,
+};
+
 /// The designed Q filter with everything needed to evaluate it accurately.
 ///
 /// 1 - z^-m Q is evaluated structurally from the factored A_beta/A_alpha (Y eq. 12, O eq. 14),
@@ -64,7 +77,7 @@ inline double toHz(double w, double fs) {
 class QDesign {
 public:
     /// Designs Q. @throws InputError for an invalid spec (see validate()).
-    static QDesign design(const DesignSpec& spec);
+    static QDesign design(const DesignSpec& spec, DesignParts parts = DesignParts::All);
 
     const DesignSpec& spec() const { return m_spec; }
 
@@ -77,6 +90,22 @@ public:
     cplx oneMinusZmQ(double w) const;
     /// 1 - x^m Q(x) at any complex x = z^-1, structural evaluation.
     cplx oneMinusZmQX(cplx x) const;
+    /// |1 - e^{-jmw} Q(e^{jw})|, the same value as std::abs(oneMinusZmQ(w)); for the direct
+    /// method with g = 1 and no eta in real arithmetic on |K| |A_beta| / |A_alpha| (Y eq. 12), a
+    /// few times cheaper (the tuner's peak and band searches call it thousands of times).
+    double oneMinusZmQAbs(double w) const;
+
+    /// Per-frequency quantities shared by the unit-circle evaluations at one w: x = e^{-jw} and,
+    /// per band, sin(t/2) and sin(t) of t1 = w_i - w and t2 = -(w_i + w) (accurate at the notch).
+    struct UnitCircleAngles {
+        cplx x;
+        std::array<double, kMaxBandsStorage> sh1{}, s1{}, sh2{}, s2{};
+    };
+    void unitCircleAngles(double w, UnitCircleAngles& a) const;
+    /// oneMinusZmQ at the frequency of `a`.
+    cplx oneMinusZmQ(const UnitCircleAngles& a) const;
+    /// A_alpha(e^{jw}) from the band factors at the frequency of `a` (accurate at the notch).
+    cplx aAlphaW(const UnitCircleAngles& a) const;
 
     /// Q as second-order sections: poles from A_alpha (exact), zeros from the numerator.
     const Sos& qSos() const { return m_qSos; }
