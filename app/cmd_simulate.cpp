@@ -4,6 +4,7 @@
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QStringList>
+#include <cmath>
 #include <optional>
 
 #include "app/cli_common.h"
@@ -11,6 +12,7 @@
 #include "core/errors.h"
 #include "core/sim/default_scenario.h"
 #include "core/sim/simulator.h"
+#include "core/sim/target_sim.h"
 #include "core/tf_text.h"
 #include "io/atomic_file.h"
 #include "io/names.h"
@@ -25,6 +27,61 @@ using sim::PaaAlgorithm;
 using sim::Scenario;
 using sim::SimResult;
 using sim::Tone;
+
+/// `target` of `simulate --arith --json` (core/sim/target_sim.h); a diverged loop's 3 sigma and
+/// degradation are null.
+QJsonObject targetJson(const sim::TargetSimResult& t) {
+    const auto finiteOrNull = [](double v, const std::string& f) {
+        return std::isfinite(v) ? io::finiteJson(v, f) : QJsonValue();
+    };
+    return QJsonObject{
+        {"arithmetic", QString::fromStdString(t.label)},
+        {"samples", static_cast<qint64>(t.samples)},
+        {"tailSamples", static_cast<qint64>(t.tailSamples)},
+        {"signalFractionLength", t.signalFractionLength},
+        {"signalFullScale", io::finiteJson(t.signalFullScale, "target.signalFullScale")},
+        {"sigma3Baseline", io::finiteJson(t.sigma3Baseline, "target.sigma3Baseline")},
+        {"sigma3Double", io::finiteJson(t.sigma3Double, "target.sigma3Double")},
+        {"sigma3Target", finiteOrNull(t.sigma3Target, "target.sigma3Target")},
+        {"residualRms", io::finiteJson(t.residualRms, "target.residualRms")},
+        {"residualMax", io::finiteJson(t.residualMax, "target.residualMax")},
+        {"degradationDb", finiteOrNull(t.degradationDb, "target.degradationDb")},
+        {"wordSaturations", static_cast<qint64>(t.wordSaturations)},
+        {"accumulatorSaturations", static_cast<qint64>(t.accumulatorSaturations)},
+        {"tailPeakDouble", io::finiteJson(t.tailPeakDouble, "target.tailPeakDouble")},
+        {"tailPeakTarget", io::finiteJson(t.tailPeakTarget, "target.tailPeakTarget")},
+        {"diverged", t.diverged},
+        {"saturated", t.saturated},
+        {"degraded", t.degraded},
+        {"limitCycle", t.limitCycle},
+        {"failed", t.failed}};
+}
+
+QString targetText(const sim::TargetSimResult& t) {
+    const auto g = [](double v) { return QString::number(v, 'g', 4); };
+    QString s = QStringLiteral("\nFixed DOB on the target (%1, plant in double, %2 samples):\n")
+                    .arg(QString::fromStdString(t.label))
+                    .arg(t.samples);
+    s += QStringLiteral("  3 sigma steady: baseline %1, DOB double %2, DOB %3 %4 (%5 dB)\n")
+             .arg(g(t.sigma3Baseline), g(t.sigma3Double), QString::fromStdString(t.label),
+                  t.diverged ? QStringLiteral("diverged") : g(t.sigma3Target),
+                  t.diverged ? QStringLiteral("inf") : g(t.degradationDb));
+    s += QStringLiteral("  round-off floor: residual RMS %1, max %2 (y_target - y_double)\n")
+             .arg(g(t.residualRms), g(t.residualMax));
+    s += QStringLiteral(
+             "  saturations: %1 word, %2 accumulator; zero-input tail |d_hat| %3 "
+             "(double %4)\n")
+             .arg(t.wordSaturations)
+             .arg(t.accumulatorSaturations)
+             .arg(g(t.tailPeakTarget), g(t.tailPeakDouble));
+    s += QStringLiteral("  verdict: %1%2%3%4%5\n")
+             .arg(t.failed ? QStringLiteral("FAILED") : QStringLiteral("ok"),
+                  t.diverged ? QStringLiteral(", diverged") : QString(),
+                  t.degraded ? QStringLiteral(", degraded") : QString(),
+                  t.saturated ? QStringLiteral(", saturated") : QString(),
+                  t.limitCycle ? QStringLiteral(", limit cycle") : QString());
+    return s;
+}
 
 Tone parseTone(const QString& text, std::size_t index) {
     const std::string field = "--tone[" + std::to_string(index) + "]";
@@ -327,6 +384,7 @@ int runSimulate(const QStringList& args) {
     cl.addSourceOptions();
     cl.addDesignOptions();
     cl.addJsonOption();
+    cl.addArithOption();
     addSimulateOptions(cl);
     if (const auto code = cl.parse(args)) {
         return *code;
@@ -351,12 +409,31 @@ int runSimulate(const QStringList& args) {
                 warnings.push_back(w);
             }
         }
-        const QJsonObject json = resultJson(r, warnings);  // names any non-finite figure
+        // --arith: the fixed DOB of the design with its filters in the target arithmetic
+        // (core/sim/target_sim.h); the adaptive run above stays in double.
+        std::optional<sim::TargetSimResult> target;
+        if (cl.isSet(QStringLiteral("arith")) && run.built) {
+            const ImplementationSpec spec = *implementationOf(cl, run);
+            for (const std::string& w : implementationReport(run, spec).warnings) {
+                warnings.push_back(w);
+            }
+            target = sim::simulateTargetDob(desc, run.design.qSos(),
+                                            Sos::fromTransferFunction(run.built->loop.zmPhatInv), s,
+                                            spec);
+            warnings.insert(warnings.end(), target->warnings.begin(), target->warnings.end());
+        }
+        QJsonObject json = resultJson(r, warnings);  // names any non-finite figure
+        if (target) {
+            json["target"] = targetJson(*target);
+        }
         if (csv) {
             csv->commit();
         }
-        writeOutput(QString(), cl.isSet(QStringLiteral("json")) ? jsonBytes(json)
-                                                                : resultText(r, warnings).toUtf8());
+        writeOutput(
+            QString(),
+            cl.isSet(QStringLiteral("json"))
+                ? jsonBytes(json)
+                : (resultText(r, warnings) + (target ? targetText(*target) : QString())).toUtf8());
         return int{kOk};
     });
 }

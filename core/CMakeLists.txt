@@ -25,6 +25,7 @@ add_library(waterbed_core STATIC
   requirements.cpp
   tuner.cpp
   quantize.cpp
+  target_dob.cpp
 )
 target_include_directories(waterbed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(waterbed_core PUBLIC Eigen3::Eigen)

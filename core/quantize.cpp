@@ -227,6 +227,10 @@ void validate(const ImplementationSpec& s) {
     }
     requireRange("implementation.marginDb", s.marginDb, 0.0, 100.0, false, true);
     requireRange("implementation.depthCapDb", s.depthCapDb, 20.0, 300.0, true, true);
+    if (s.signalFullScale) {
+        requireRange("implementation.signalFullScale", *s.signalFullScale, std::ldexp(1.0, -10),
+                     std::ldexp(1.0, 15), true, true);
+    }
 }
 
 std::string arithmeticLabel(const ImplementationSpec& s) {
@@ -352,6 +356,14 @@ FixedDob::FixedDob(QuantizedFilter q, QuantizedFilter inverse, int delay,
     m_peaks.assign(m_f[0].sections.size() + m_f[1].sections.size(), 0.0);
 }
 
+void FixedDob::setQ(QuantizedFilter q) {
+    if (q.sections.size() != m_f[0].sections.size()) {
+        m_s[0].assign(q.sections.size(), {0.0, 0.0, 0.0, 0.0});
+        m_peaks.assign(q.sections.size() + m_f[1].sections.size(), 0.0);
+    }
+    m_f[0] = std::move(q);
+}
+
 double FixedDob::cascade(int which, double x) {
     const std::size_t offset = which == 0 ? 0 : m_f[0].sections.size();
     const std::vector<QuantizedSection>& secs = m_f[which].sections;
@@ -380,9 +392,17 @@ double FixedDob::cascade(int which, double x) {
 }
 
 double FixedDob::step(double y, double uc) {
+    if (m_inject.filter == 3) {
+        y += m_inject.v;
+        m_inject.filter = -1;
+    }
     const double invY = cascade(1, y);
     const std::size_t m = static_cast<std::size_t>(m_delay);
-    const double dr = m == 0 ? invY - (uc - m_dHat) : invY - m_uHist[m - 1];
+    double dr = m == 0 ? invY - (uc - m_dHat) : invY - m_uHist[m - 1];
+    if (m_inject.filter == 4) {
+        dr += m_inject.v;
+        m_inject.filter = -1;
+    }
     m_dHat = cascade(0, dr);
     double u = uc - m_dHat;
     if (m_inject.filter == 2) {

@@ -41,6 +41,9 @@ struct ImplementationSpec {
     SectionStructure structure = SectionStructure::Df2t;
     double marginDb = 6.0;      ///< warn when a band's attenuation is short by more, (0, 100]
     double depthCapDb = 100.0;  ///< deeper reference attenuation counts as this, [20, 300]
+    /// Fixed-point signals (core/target_dob.h): |signal| < this, rounded up to a power of two;
+    /// [2^-10, 2^15]. Empty: 1 in the exported C; `simulate --arith` measures it (target_sim.h).
+    std::optional<double> signalFullScale;
     friend bool operator==(const ImplementationSpec&, const ImplementationSpec&) = default;
 };
 
@@ -121,10 +124,14 @@ public:
     /// The plant input u for the measured y and the controller output uc; advances the state.
     double step(double y, double uc);
     double dHat() const { return m_dHat; }
+    /// Replaces Q's coefficients (the adaptive DOB's Q); its state is kept when the number of
+    /// sections is the same, else zeroed.
+    void setQ(QuantizedFilter q);
     /// Adds `v` to the first state (DF1: y(k-1)) of section k of Q (filter 0) or of the inverse
     /// (filter 1), or
-    /// to u (filter 2), at the next step: the round-off injection of an error analysis (every
-    /// rounding of a DF2T section enters its first state, directly or one sample later).
+    /// to u (filter 2), to y at the inverse's input (filter 3) or to d_r (filter 4), at the next
+    /// step: the round-off injection of an error analysis (every rounding of a DF2T section
+    /// enters its first state, directly or one sample later).
     void inject(int filter, std::size_t k, double v) { m_inject = {filter, k, v}; }
     /// Largest |x|, |y| or |state| seen at each section so far (Q's, then the inverse's).
     const std::vector<double>& peaks() const { return m_peaks; }

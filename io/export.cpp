@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "core/errors.h"
+#include "core/target_dob.h"
 #include "io/atomic_file.h"
 #include "io/json_text.h"
 #include "io/number_text.h"
@@ -409,6 +410,243 @@ static inline T waterbed_dob_step(waterbed_dob_state *s, T y, T uc)
 }
 )";
 
+/// The fixed-point DOB step in C: exactly the operations of core/target_dob.h (TargetDob), in
+/// the same order; waterbed_dob_code is the type of the coefficient codes.
+constexpr const char* kDobStepFixed = R"(
+#define WATERBED_DOB_HIST (WATERBED_DOB_DELAY > 0 ? WATERBED_DOB_DELAY : 1)
+#define WATERBED_DOB_ACC_MAX INT64_MAX
+
+typedef struct {
+    waterbed_dob_word q[WATERBED_Q_SECTIONS][4];
+    waterbed_dob_word inv[WATERBED_ZM_PHAT_INV_SECTIONS][4];
+    waterbed_dob_word u_hist[WATERBED_DOB_HIST];
+    waterbed_dob_word dhat;
+    uint32_t word_saturations; /* stores into a word that saturated (wraps after 2^32) */
+    uint32_t acc_saturations;  /* 64-bit accumulator additions that saturated */
+} waterbed_dob_state;
+
+static inline void waterbed_dob_init(waterbed_dob_state *s)
+{
+    size_t i, j;
+    for (i = 0; i < WATERBED_Q_SECTIONS; ++i) {
+        for (j = 0; j < 4; ++j) {
+            s->q[i][j] = 0;
+        }
+    }
+    for (i = 0; i < WATERBED_ZM_PHAT_INV_SECTIONS; ++i) {
+        for (j = 0; j < 4; ++j) {
+            s->inv[i][j] = 0;
+        }
+    }
+    for (i = 0; i < WATERBED_DOB_HIST; ++i) {
+        s->u_hist[i] = 0;
+    }
+    s->dhat = 0;
+    s->word_saturations = 0;
+    s->acc_saturations = 0;
+}
+
+/* a + b, saturated to +-(2^63 - 1). */
+static inline int64_t waterbed_dob_add(int64_t a, int64_t b, waterbed_dob_state *s)
+{
+    if (b > 0 && a > WATERBED_DOB_ACC_MAX - b) {
+        ++s->acc_saturations;
+        return WATERBED_DOB_ACC_MAX;
+    }
+    if (b < 0 && a < -WATERBED_DOB_ACC_MAX - b) {
+        ++s->acc_saturations;
+        return -WATERBED_DOB_ACC_MAX;
+    }
+    return a + b;
+}
+
+/* a / 2^n rounded half up (WATERBED_DOB_ROUND 1) or floored; no right shift of a negative
+ * number (implementation-defined in C99). */
+static inline int64_t waterbed_dob_shr(int64_t a, int n, waterbed_dob_state *s)
+{
+    if (n <= 0) {
+        return a;
+    }
+    if (n >= 63) {
+        return (!WATERBED_DOB_ROUND && a < 0) ? -1 : 0;
+    }
+#if WATERBED_DOB_ROUND
+    a = waterbed_dob_add(a, (int64_t)1 << (n - 1), s);
+#else
+    (void)s;
+#endif
+    return a >= 0 ? a >> n : -((-a - 1) >> n) - 1;
+}
+
+/* a * 2^k, saturated to +-(2^63 - 1). */
+static inline int64_t waterbed_dob_shl(int64_t a, int k, waterbed_dob_state *s)
+{
+    if (k <= 0 || a == 0) {
+        return a;
+    }
+    if (k >= 63 || a > (WATERBED_DOB_ACC_MAX >> k) || a < -(WATERBED_DOB_ACC_MAX >> k)) {
+        ++s->acc_saturations;
+        return a > 0 ? WATERBED_DOB_ACC_MAX : -WATERBED_DOB_ACC_MAX;
+    }
+    return a * ((int64_t)1 << k);
+}
+
+/* v saturated to a WATERBED_DOB_WORD_BITS-bit word: no wrap-around. */
+static inline waterbed_dob_word waterbed_dob_sat(int64_t v, waterbed_dob_state *s)
+{
+    const int64_t hi = ((int64_t)1 << (WATERBED_DOB_WORD_BITS - 1)) - 1;
+    if (v > hi) {
+        ++s->word_saturations;
+        return (waterbed_dob_word)hi;
+    }
+    if (v < -hi - 1) {
+        ++s->word_saturations;
+        return (waterbed_dob_word)(-hi - 1);
+    }
+    return (waterbed_dob_word)v;
+}
+
+/* Host glue (not needed on the target): a value as a signal code, v 2^S rounded half away from
+ * zero and saturated, and back. */
+static inline waterbed_dob_word waterbed_dob_from_double(double v)
+{
+    const double x = v * WATERBED_DOB_SIGNAL_SCALE;
+    const double lim = WATERBED_DOB_WORD_LIMIT;
+    if (!(v == v)) {
+        return 0;
+    }
+    if (x >= lim) {
+        return (waterbed_dob_word)(((int64_t)1 << (WATERBED_DOB_WORD_BITS - 1)) - 1);
+    }
+    if (x <= -lim) {
+        return (waterbed_dob_word)(-((int64_t)1 << (WATERBED_DOB_WORD_BITS - 1)));
+    }
+    return (waterbed_dob_word)(x >= 0.0 ? (int64_t)(x + 0.5) : -(int64_t)(-x + 0.5));
+}
+
+static inline double waterbed_dob_to_double(waterbed_dob_word c)
+{
+    return (double)c / WATERBED_DOB_SIGNAL_SCALE;
+}
+
+/* One cascade: sections {b0, b1, b2, a1, a2} = code * 2^-frac, products in 64 bits, states in
+ * words (DF2T: st[0], st[1]; DF1: x(k-1), x(k-2), y(k-1), y(k-2)), then the output gain. */
+static inline waterbed_dob_word waterbed_dob_cascade(const waterbed_dob_code code[][5],
+                                                     const int frac[], size_t n,
+                                                     waterbed_dob_code gain_code, int gain_shift,
+                                                     waterbed_dob_word st[][4],
+                                                     waterbed_dob_word x, waterbed_dob_state *s)
+{
+    size_t i;
+    int64_t p;
+    for (i = 0; i < n; ++i) {
+        const int f = frac[i];
+        waterbed_dob_word y;
+#if WATERBED_DOB_DF1
+        int64_t acc = (int64_t)code[i][0] * x;
+        acc = waterbed_dob_add(acc, (int64_t)code[i][1] * st[i][0], s);
+        acc = waterbed_dob_add(acc, (int64_t)code[i][2] * st[i][1], s);
+        acc = waterbed_dob_add(acc, -((int64_t)code[i][3] * st[i][2]), s);
+        acc = waterbed_dob_add(acc, -((int64_t)code[i][4] * st[i][3]), s);
+        y = waterbed_dob_sat(waterbed_dob_shr(acc, f, s), s);
+        st[i][1] = st[i][0];
+        st[i][0] = x;
+        st[i][3] = st[i][2];
+        st[i][2] = y;
+#else
+        const int64_t one = (int64_t)1 << f;
+        int64_t acc;
+        y = waterbed_dob_sat(
+            waterbed_dob_shr(waterbed_dob_add((int64_t)code[i][0] * x, (int64_t)st[i][0] * one, s),
+                             f, s),
+            s);
+        acc = waterbed_dob_add((int64_t)code[i][1] * x, -((int64_t)code[i][3] * y), s);
+        acc = waterbed_dob_add(acc, (int64_t)st[i][1] * one, s);
+        st[i][0] = waterbed_dob_sat(waterbed_dob_shr(acc, f, s), s);
+        st[i][1] = waterbed_dob_sat(
+            waterbed_dob_shr(
+                waterbed_dob_add((int64_t)code[i][2] * x, -((int64_t)code[i][4] * y), s), f, s),
+            s);
+#endif
+        x = y;
+    }
+    p = (int64_t)gain_code * x;
+    return waterbed_dob_sat(gain_shift >= 0 ? waterbed_dob_shr(p, gain_shift, s)
+                                            : waterbed_dob_shl(p, -gain_shift, s),
+                            s);
+}
+
+/* One sample on signal codes: y the measured output, uc the baseline controller's output.
+ * Returns the plant input u = uc - d_hat; s->dhat holds d_hat. */
+static inline waterbed_dob_word waterbed_dob_step(waterbed_dob_state *s, waterbed_dob_word y,
+                                                  waterbed_dob_word uc)
+{
+    const waterbed_dob_word inv_y = waterbed_dob_cascade(
+        waterbed_zm_phat_inv_code, waterbed_zm_phat_inv_frac, WATERBED_ZM_PHAT_INV_SECTIONS,
+        waterbed_zm_phat_inv_gain_code, waterbed_zm_phat_inv_gain_shift, s->inv, y, s);
+    waterbed_dob_word dr, u;
+    size_t i;
+#if WATERBED_DOB_DELAY == 0
+    dr = waterbed_dob_sat((int64_t)inv_y - waterbed_dob_sat((int64_t)uc - s->dhat, s), s);
+#else
+    dr = waterbed_dob_sat((int64_t)inv_y - s->u_hist[WATERBED_DOB_HIST - 1], s);
+#endif
+    s->dhat = waterbed_dob_cascade(waterbed_q_code, waterbed_q_frac, WATERBED_Q_SECTIONS,
+                                   waterbed_q_gain_code, waterbed_q_gain_shift, s->q, dr, s);
+    u = waterbed_dob_sat((int64_t)uc - s->dhat, s);
+    for (i = WATERBED_DOB_HIST - 1; i > 0; --i) {
+        s->u_hist[i] = s->u_hist[i - 1];
+    }
+    s->u_hist[0] = u;
+    return u;
+}
+)";
+
+/// The fixed-point reference step (after cFixedCoefficients, whose arrays it uses).
+std::string cDobStepFixed(const ExportBundle& b) {
+    const ExportFilter* q = findFilter(b, "q");
+    const ExportFilter* inv = findFilter(b, "nominalInverse");
+    if (!b.implementation || b.implementation->arithmetic != Arithmetic::Fixed || !q || !inv ||
+        !q->quantized || !inv->quantized) {
+        return {};
+    }
+    const ImplementationSpec& spec = *b.implementation;
+    const int w = spec.wordLength;
+    const int sf = signalFractionLength(spec);
+    const std::string word = w == 16 ? "int16_t" : "int32_t";
+    std::string s =
+        "\n/* ---- Reference implementation of one DOB step (O Fig. 1 / 7), " +
+        arithmeticLabel(spec) +
+        " fixed point ----\n"
+        " * d_r = z^-m Phat^-1 y - z^-m u, d_hat = Q d_r, u = u_c - d_hat (for m = 0: d_r = "
+        "Phat^-1 y - (u_c - d_hat(k-1))).\n"
+        " * Signals and states: " +
+        std::to_string(w) + "-bit words v = code * 2^-WATERBED_DOB_SIGNAL_FRAC (|v| < " +
+        exact(std::ldexp(1.0, w - 1 - sf)) + ", implementation.signalFullScale = " +
+        (spec.signalFullScale ? exact(*spec.signalFullScale) : std::string("1 (not set)")) +
+        ").\n"
+        " * Products code * signal in int64_t, accumulator additions saturate at +-(2^63 - 1), "
+        "a right shift by frac\n"
+        " * rounds (" +
+        (spec.rounding == Rounding::Round ? std::string("half up") : std::string("floor")) +
+        "), every store into a word saturates. State in a struct, no allocation, no libm.\n"
+        " * Bit-exact with Waterbed's core engine (core/target_dob.h). */\n";
+    s += "#define WATERBED_DOB_DELAY " + std::to_string(b.dobDelay) + "\n";
+    s += std::string("#define WATERBED_DOB_DF1 ") +
+         (spec.structure == SectionStructure::Df1 ? "1" : "0") + "\n";
+    s += "#define WATERBED_DOB_WORD_BITS " + std::to_string(w) + "\n";
+    s += "#define WATERBED_DOB_SIGNAL_FRAC " + std::to_string(sf) + "\n";
+    s += "#define WATERBED_DOB_SIGNAL_SCALE " + cDouble(std::ldexp(1.0, sf)) +
+         " /* 2^WATERBED_DOB_SIGNAL_FRAC */\n";
+    s += "#define WATERBED_DOB_WORD_LIMIT " + cDouble(std::ldexp(1.0, w - 1)) +
+         " /* 2^(WATERBED_DOB_WORD_BITS - 1) */\n";
+    s += std::string("#define WATERBED_DOB_ROUND ") +
+         (spec.rounding == Rounding::Round ? "1" : "0") + "\n";
+    s += "typedef " + word + " waterbed_dob_word;\n";
+    s += "typedef " + word + " waterbed_dob_code;\n";
+    return s + kDobStepFixed;
+}
+
 /// The reference implementation of one DOB step (O Fig. 1 / 7) in double or float.
 std::string cDobStep(const ExportBundle& b) {
     const ExportFilter* q = findFilter(b, "q");
@@ -525,6 +763,7 @@ static inline float waterbed_sos_step_f(const float sos[][6], size_t sections,
 )";
     s += cFixedCoefficients(b);
     s += cDobStep(b);
+    s += cDobStepFixed(b);
     s += "\n#endif /* WATERBED_EXPORT_H */\n";
     return QByteArray::fromStdString(s);
 }

@@ -536,6 +536,9 @@ ImplementationSpec implementationFromJson(const QJsonValue& v, const std::string
     }
     s.marginDb = r.number("marginDb", s.marginDb);
     s.depthCapDb = r.number("depthCapDb", s.depthCapDb);
+    if (r.has("signalFullScale")) {
+        s.signalFullScale = r.number("signalFullScale", 1.0);
+    }
     r.finish();
     return s;
 }
@@ -552,6 +555,9 @@ QJsonObject implementationToJson(const ImplementationSpec& s) {
     o["structure"] = nameOf(kSectionStructureNames, s.structure);
     o["marginDb"] = num(s.marginDb, p + ".marginDb");
     o["depthCapDb"] = num(s.depthCapDb, p + ".depthCapDb");
+    if (s.signalFullScale) {
+        o["signalFullScale"] = num(*s.signalFullScale, p + ".signalFullScale");
+    }
     return o;
 }
 

@@ -12,6 +12,7 @@ add_library(waterbed_sim STATIC
   default_scenario.cpp
   adaptation_error.cpp
   benchmark.cpp
+  target_sim.cpp
 )
 target_link_libraries(waterbed_sim PUBLIC waterbed_core Eigen3::Eigen)
 find_package(Threads REQUIRED)

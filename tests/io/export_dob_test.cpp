@@ -14,6 +14,7 @@
 #include "core/project.h"
 #include "core/quantize.h"
 #include "core/sim/lti_filter.h"
+#include "core/target_dob.h"
 #include "io/export.h"
 #include "io/number_text.h"
 #include "test_util.h"
@@ -325,6 +326,241 @@ int main(void) {
             want.push_back(r.filters[0].gain);
             EXPECT_EQ(got, want);
         }
+    }
+}
+
+}  // namespace waterbed::io
+
+namespace waterbed::io {
+namespace {
+
+/// A fixed-point case: the header (coefficients and the integer DOB step), a C driver closing
+/// the wafer-stage loop that prints y and the codes of y, u_c and u of every sample, and the
+/// core's TargetDob on the same quantized filters.
+struct FixedCase {
+    BuiltProject built = buildProject(preset("wafer-stage"));
+    Loop loop = waferLoop(built);
+    QTemporaryDir dir;
+    ImplementationReport report;
+    ImplementationSpec spec;
+    int delay = 0;
+
+    explicit FixedCase(const std::string& arith,
+                       SectionStructure structure = SectionStructure::Df2t,
+                       Rounding rounding = Rounding::Round) {
+        spec = parseArith(arith, ImplementationSpec{}, "--arith");
+        spec.structure = structure;
+        spec.rounding = rounding;
+        report = analyzeImplementation(built.loop.q, built.loop.zmPhatInv, spec);
+        ExportBundle b = makeExportBundle("wafer-stage", built.loop.q, built.inverse, {});
+        delay = b.dobDelay;
+        // The signal full scale from the double loop's largest signal (as simulate --arith does).
+        std::vector<double> peaks;
+        double peak = 0.0;
+        const std::vector<double> y =
+            coreRun(loop, FixedDob(report.filters[0], report.filters[2], delay, structure), -1, 0,
+                    &peaks, &peak);
+        for (double p : peaks) {
+            peak = std::max(peak, p);
+        }
+        spec.signalFullScale = fullScaleFor(std::max(peak, maxAbs(y)));
+        report.spec = spec;
+        quantizeBundle(b, report);
+        EXPECT_TRUE(test::writeFile(dir.filePath("dob.h"), renderExport(b, ExportFormat::C)));
+        std::string d = driver(loop, "double");
+        // The fixed step works on signal codes: convert y and u_c in, u out, and print the codes.
+        const std::string call =
+            "const double u = (double)waterbed_dob_step(&dob, (double)y, (double)uc);";
+        const std::size_t at = d.find(call);
+        EXPECT_NE(at, std::string::npos);
+        d.replace(at, call.size(),
+                  "const waterbed_dob_word yc = waterbed_dob_from_double(y);\n"
+                  "        const waterbed_dob_word ucc = waterbed_dob_from_double(uc);\n"
+                  "        const waterbed_dob_word uq = waterbed_dob_step(&dob, yc, ucc);\n"
+                  "        const double u = waterbed_dob_to_double(uq);\n"
+                  "        printf(\"%ld %ld %ld \", (long)yc, (long)ucc, (long)uq);");
+        d.replace(d.find("    return 0;\n"), 0,
+                  "    fprintf(stderr, \"%lu %lu\\n\", (unsigned long)dob.word_saturations, "
+                  "(unsigned long)dob.acc_saturations);\n");
+        EXPECT_TRUE(test::writeFile(dir.filePath("main.c"), QByteArray::fromStdString(d)));
+    }
+    TargetDob target() const { return {report.filters[0], report.filters[2], delay, spec}; }
+};
+
+struct FixedRun {
+    std::vector<double> y;
+    std::vector<std::array<std::int64_t, 3>> codes;  ///< y, u_c, u
+    std::int64_t wordSat = 0, accSat = 0;
+};
+
+/// The loop with the core's integer engine.
+FixedRun coreFixedRun(const Loop& l, TargetDob dob) {
+    sim::Df2tFilter plant(l.plant), ctrl(l.ctrl);
+    FixedRun r;
+    const int sf = dob.signalFraction(), w = dob.spec().wordLength;
+    for (int k = 0; k < kSamples; ++k) {
+        const double y = plant.peek() + l.d[static_cast<std::size_t>(k)];
+        const double uc = ctrl.step(-y);
+        const std::int64_t yc = toSignalCode(y, sf, w), ucc = toSignalCode(uc, sf, w);
+        const std::int64_t uq = dob.stepCode(yc, ucc);
+        plant.step(fromSignalCode(uq, sf));
+        r.y.push_back(y);
+        r.codes.push_back({yc, ucc, uq});
+    }
+    r.wordSat = dob.wordSaturations();
+    r.accSat = dob.accumulatorSaturations();
+    return r;
+}
+
+FixedRun cFixedRun(const QString& cc, const FixedCase& c) {
+    const QString exe = c.dir.filePath("fixed_" + QFileInfo(cc).fileName());
+    const test::ProcessResult comp =
+        test::runProgram(cc, {"-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O1", "-o",
+                              exe, c.dir.filePath("main.c")});
+    EXPECT_EQ(comp.exitCode, 0) << cc.toStdString() << ": " << comp.err.toStdString();
+    FixedRun r;
+    if (comp.exitCode != 0) {
+        return r;
+    }
+    QProcess p;
+    p.start(exe, {});
+    p.waitForStarted();
+    QByteArray in;
+    for (double v : c.loop.d) {
+        in += QByteArray::fromStdString(shortestDouble(v)) + "\n";
+    }
+    p.write(in);
+    p.closeWriteChannel();
+    p.waitForFinished(60000);
+    for (const QByteArray& line : p.readAllStandardOutput().split('\n')) {
+        const QList<QByteArray> f = line.split(' ');
+        if (f.size() == 4) {
+            r.codes.push_back({f[0].toLongLong(), f[1].toLongLong(), f[2].toLongLong()});
+            r.y.push_back(f[3].toDouble());
+        }
+    }
+    const QList<QByteArray> sat = p.readAllStandardError().trimmed().split(' ');
+    if (sat.size() == 2) {
+        r.wordSat = sat[0].toLongLong();
+        r.accSat = sat[1].toLongLong();
+    }
+    return r;
+}
+
+/// The double FixedDob loop, optionally with a unit injection at sample 10 (FixedDob::inject).
+std::vector<double> doubleRun(const FixedCase& c, int filter = -1, std::size_t k = 0) {
+    return coreRun(c.loop,
+                   FixedDob(c.report.filters[0], c.report.filters[2], c.delay, c.spec.structure),
+                   filter, k);
+}
+
+double l1Response(const std::vector<double>& hit, const std::vector<double>& ref) {
+    double l1 = 0.0;
+    for (std::size_t i = 0; i < hit.size(); ++i) {
+        l1 += std::abs(hit[i] - ref[i]);
+    }
+    return l1;
+}
+
+/// Fixed point against the double loop on the same quantized coefficients. The integer products
+/// are exact and the coefficients are the quantized values FixedDob uses, so without saturation
+/// the integer loop is the double loop plus its roundings, each at most e = 2^-S / 2 (round; 2^-S
+/// floor), S the signal fraction length: three per DF2T section (y, s0, s1: each enters the first
+/// state, directly or one sample later), the conversions of y (the inverse's input) and of u_c
+/// (enters u), the inverse's output gain (enters d_r) and Q's (enters u). The loop is linear, so
+/// |y_fixed - y_double| <= e (sum_k 3 ||h_k||_1 + ||h_y||_1 + ||h_dr||_1 + 2 ||h_u||_1), h the
+/// response of y to a unit injection there (measured over the run) — exact, not first order.
+double fixedBound(const FixedCase& c, const std::vector<double>& ref) {
+    double sum = 0.0;
+    for (int f = 0; f < 2; ++f) {
+        const QuantizedFilter& q = c.report.filters[f == 0 ? 0 : 2];
+        for (std::size_t k = 0; k < q.sections.size(); ++k) {
+            sum += 3.0 * l1Response(doubleRun(c, f, k), ref);
+        }
+    }
+    sum += l1Response(doubleRun(c, 3), ref) + l1Response(doubleRun(c, 4), ref) +
+           2.0 * l1Response(doubleRun(c, 2), ref);
+    const int sf = signalFractionLength(c.spec);
+    return std::ldexp(c.spec.rounding == Rounding::Round ? 0.5 : 1.0, -sf) * sum;
+}
+
+}  // namespace
+
+TEST(ExportDob, FixedPointCIsBitExactWithTheCoreEngine) {
+    struct Variant {
+        const char* arith;
+        SectionStructure structure;
+        Rounding rounding;
+    };
+    for (const Variant& v : {Variant{"q31", SectionStructure::Df2t, Rounding::Round},
+                             Variant{"q23", SectionStructure::Df2t, Rounding::Floor},
+                             Variant{"q15", SectionStructure::Df2t, Rounding::Round},
+                             Variant{"q31", SectionStructure::Df1, Rounding::Floor}}) {
+        SCOPED_TRACE(std::string(v.arith) + (v.structure == SectionStructure::Df1 ? " df1" : "") +
+                     (v.rounding == Rounding::Floor ? " floor" : ""));
+        FixedCase c(v.arith, v.structure, v.rounding);
+        const FixedRun core = coreFixedRun(c.loop, c.target());
+        for (const QString& cc : compilers()) {
+            SCOPED_TRACE(cc.toStdString());
+            const FixedRun r = cFixedRun(cc, c);
+            ASSERT_EQ(r.codes.size(), static_cast<std::size_t>(kSamples));
+            // The oracle: the core engine replays the C program's own input codes and must give
+            // its u codes bit for bit (independent of the plant's double arithmetic) ...
+            TargetDob replay = c.target();
+            std::size_t mismatches = 0;
+            for (const auto& s : r.codes) {
+                mismatches += replay.stepCode(s[0], s[1]) != s[2];
+            }
+            EXPECT_EQ(mismatches, 0u);
+            EXPECT_EQ(r.wordSat, replay.wordSaturations());
+            EXPECT_EQ(r.accSat, replay.accumulatorSaturations());
+            // ... and the closed loops agree bit for bit (the driver's plant is Df2tFilter's).
+            EXPECT_EQ(r.codes, core.codes);
+            EXPECT_EQ(r.y, core.y);
+        }
+    }
+}
+
+TEST(ExportDob, FixedPointIsWithinTheRoundOffBoundOfTheDoubleLoop) {
+    for (const char* a : {"q31", "q23"}) {
+        SCOPED_TRACE(a);
+        FixedCase c(a);
+        const std::vector<double> ref = doubleRun(c);
+        const FixedRun fx = coreFixedRun(c.loop, c.target());
+        const double bound = fixedBound(c, ref);
+        const double diff = maxDiff(fx.y, ref);
+        std::printf(
+            "%s: S = %d, max |y_fixed - y_double| = %.3g, bound %.3g, max |y| %.3g, "
+            "saturations %lld / %lld\n",
+            a, signalFractionLength(c.spec), diff, bound, maxAbs(ref),
+            static_cast<long long>(fx.wordSat), static_cast<long long>(fx.accSat));
+        EXPECT_EQ(fx.wordSat, 0);  // the bound needs a loop without saturation
+        EXPECT_EQ(fx.accSat, 0);
+        EXPECT_LE(diff, bound);
+        EXPECT_GT(diff, 0.0);
+    }
+}
+
+/// The float32 engine of the core (TargetDob) against the exported float step: the same
+/// operations in the same order, each rounded to float, so the loops agree bit for bit.
+TEST(ExportDob, Float32CIsBitExactWithTheCoreFloatEngine) {
+    DobCase s("float32");
+    ImplementationSpec spec = parseArith("float32", ImplementationSpec{}, "--arith");
+    ExportBundle b = makeExportBundle("wafer-stage", s.built.loop.q, s.built.inverse, {});
+    TargetDob t(s.report.filters[0], s.report.filters[2], b.dobDelay, spec);
+    sim::Df2tFilter plant(s.loop.plant), ctrl(s.loop.ctrl);
+    std::vector<double> ys;
+    for (int k = 0; k < kSamples; ++k) {
+        const double y = plant.peek() + s.loop.d[static_cast<std::size_t>(k)];
+        const double uc = ctrl.step(-y);
+        plant.step(t.step(y, uc));
+        ys.push_back(y);
+    }
+    for (const QString& cc : compilers()) {
+        SCOPED_TRACE(cc.toStdString());
+        const CRun r = compileAndRun(cc, s.dir, s.loop);
+        ASSERT_TRUE(r.ok);
+        EXPECT_EQ(r.y, ys);
     }
 }
 
