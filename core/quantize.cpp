@@ -228,8 +228,8 @@ void validate(const ImplementationSpec& s) {
     requireRange("implementation.marginDb", s.marginDb, 0.0, 100.0, false, true);
     requireRange("implementation.depthCapDb", s.depthCapDb, 20.0, 300.0, true, true);
     if (s.signalFullScale) {
-        requireRange("implementation.signalFullScale", *s.signalFullScale, std::ldexp(1.0, -10),
-                     std::ldexp(1.0, 15), true, true);
+        requireRange("implementation.signalFullScale", *s.signalFullScale, std::ldexp(1.0, -20),
+                     std::ldexp(1.0, 20), true, true);
     }
 }
 

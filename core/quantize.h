@@ -42,7 +42,7 @@ struct ImplementationSpec {
     double marginDb = 6.0;      ///< warn when a band's attenuation is short by more, (0, 100]
     double depthCapDb = 100.0;  ///< deeper reference attenuation counts as this, [20, 300]
     /// Fixed-point signals (core/target_dob.h): |signal| < this, rounded up to a power of two;
-    /// [2^-10, 2^15]. Empty: 1 in the exported C; `simulate --arith` measures it (target_sim.h).
+    /// [2^-20, 2^20]. Empty: 1 in the exported C; `simulate --arith` measures it (target_sim.h).
     std::optional<double> signalFullScale;
     friend bool operator==(const ImplementationSpec&, const ImplementationSpec&) = default;
 };

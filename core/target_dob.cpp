@@ -16,7 +16,7 @@ int signalFractionLength(const ImplementationSpec& spec) {
 }
 
 double fullScaleFor(double peak) {
-    const double lo = std::ldexp(1.0, -10), hi = std::ldexp(1.0, 15);
+    const double lo = std::ldexp(1.0, -20), hi = std::ldexp(1.0, 20);
     if (!(peak > 0.0)) {
         return lo;
     }

@@ -35,7 +35,7 @@ namespace waterbed {
 int signalFractionLength(const ImplementationSpec& spec);
 
 /// A full scale for signals up to |peak|: the power of two at or above 2 |peak| (one bit of
-/// margin), within the allowed [2^-10, 2^15].
+/// margin), within the allowed [2^-20, 2^20].
 double fullScaleFor(double peak);
 
 /// The W-bit signal code of v: v 2^frac rounded half away from zero (as
