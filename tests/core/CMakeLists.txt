@@ -24,6 +24,7 @@ add_executable(core_tests
   requirements_test.cpp
   tuner_test.cpp
   quantize_test.cpp
+  target_dob_test.cpp
 )
 target_link_libraries(core_tests PRIVATE waterbed_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
