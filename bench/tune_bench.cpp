@@ -5,6 +5,7 @@
 
 #include "core/presets.h"
 #include "core/project.h"
+#include "core/tradeoff.h"
 #include "core/tuner.h"
 
 namespace {
@@ -64,6 +65,34 @@ void evaluateOnce(benchmark::State& state) {
 
 }  // namespace
 
+/// The trade-off view's sweep (core/tradeoff.h): every family, kTradeoffPoints designs each.
+/// Arg 1: with the band requirements (x: attenuation over their widths); 0: without (x: the
+/// -3 dB width from designMetrics).
+void tradeoffSweep(benchmark::State& state) {
+    const Case c = tuneCase(static_cast<int>(state.range(0)));
+    const waterbed::Requirements req = state.range(1) ? c.req : waterbed::Requirements{};
+    for (auto _ : state) {
+        const waterbed::Tradeoff t = waterbed::computeTradeoff(c.built.loop.q.spec(), req);
+        benchmark::DoNotOptimize(t.current.peakDb);
+    }
+}
+
+/// The wafer-stage preset as it ships (one band at 100 Hz), with and without a band requirement.
+void tradeoffWaferStage(benchmark::State& state) {
+    const waterbed::Project p = waterbed::preset("wafer-stage");
+    waterbed::Requirements req;
+    if (state.range(0)) {
+        req.bands = {{100.0, 30.0, 10.0, waterbed::RequirementResponse::OneMinusZmQ}};
+        req.maxAmplificationDb = 3.0;
+    }
+    for (auto _ : state) {
+        const waterbed::Tradeoff t = waterbed::computeTradeoff(p.design, req);
+        benchmark::DoNotOptimize(t.current.peakDb);
+    }
+}
+
+BENCHMARK(tradeoffSweep)->Args({1, 1})->Args({10, 1})->Args({10, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(tradeoffWaferStage)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(tuneAlpha)->Arg(1)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
 BENCHMARK(tuneAllFree)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
 BENCHMARK(evaluateOnce)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);

@@ -24,6 +24,7 @@ add_library(waterbed_core STATIC
   number_scan.cpp
   requirements.cpp
   tuner.cpp
+  tradeoff.cpp
   quantize.cpp
 )
 target_include_directories(waterbed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -23,6 +23,7 @@ add_executable(core_tests
   hdd_servo_test.cpp
   requirements_test.cpp
   tuner_test.cpp
+  tradeoff_test.cpp
   quantize_test.cpp
 )
 target_link_libraries(core_tests PRIVATE waterbed_core GTest::gtest_main)
