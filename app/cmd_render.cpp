@@ -43,7 +43,8 @@ int runRender(const QStringList& args) {
     cl.addSourceOptions();
     cl.addOutOption(QStringLiteral("Write the PNG image to FILE (required)."));
     cl.addOption({"size", "Window size in pixels (default 1400x900).", "WxH", "1400x900"});
-    cl.addOption({"tab", "What to render: design (default), simulation or loop.", "TAB", "design"});
+    cl.addOption({"tab", "What to render: design (default), simulation, loop or tradeoff.", "TAB",
+                  "design"});
     if (const auto code = cl.parse(args)) {
         return *code;
     }
@@ -55,9 +56,9 @@ int runRender(const QStringList& args) {
         const QSize size = parseSize(cl.value(QStringLiteral("size")));
         const QString tab = cl.value(QStringLiteral("tab"));
         if (tab != QLatin1String("design") && tab != QLatin1String("simulation") &&
-            tab != QLatin1String("loop")) {
-            throw InputError(
-                "--tab", "--tab = \"" + tab.toStdString() + "\": allowed design, simulation, loop");
+            tab != QLatin1String("loop") && tab != QLatin1String("tradeoff")) {
+            throw InputError("--tab", "--tab = \"" + tab.toStdString() +
+                                          "\": allowed design, simulation, loop, tradeoff");
         }
         const Source source = requireSource(cl);
         const Project& project = source.project;
@@ -66,10 +67,11 @@ int runRender(const QStringList& args) {
             return int{kFailure};
         }
         const std::optional<sim::Scenario>& scenario = source.scenario;
-        const QImage image = tab == QLatin1String("simulation")
-                                 ? ui::renderSimulationTab(project, scenario, size)
-                             : tab == QLatin1String("loop") ? ui::renderLoopTab(project, size)
-                                                            : ui::renderDesignWindow(project, size);
+        const QImage image =
+            tab == QLatin1String("simulation") ? ui::renderSimulationTab(project, scenario, size)
+            : tab == QLatin1String("loop")     ? ui::renderLoopTab(project, size)
+            : tab == QLatin1String("tradeoff") ? ui::renderTradeoffTab(project, size)
+                                               : ui::renderDesignWindow(project, size);
         QByteArray png;
         QBuffer buffer(&png);
         buffer.open(QIODevice::WriteOnly);

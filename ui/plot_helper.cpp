@@ -172,11 +172,18 @@ void PlotView::pan(QPointF delta) {
     emit columnsChanged();
 }
 
+void PlotView::setHoverFormatter(std::function<QString(QPointF)> text) {
+    m_hoverFormatter = std::move(text);
+}
+
 QString PlotView::hoverText(QPointF at) const {
     const QRectF area = chart()->plotArea();
     const QPointF p = chart()->mapFromScene(mapToScene(at.toPoint()));
     if (!area.contains(p) || area.width() < 1) {
         return {};
+    }
+    if (m_hoverFormatter) {
+        return m_hoverFormatter(at);
     }
     const double fx = (p.x() - area.left()) / area.width();
     const double hz = fromKey(toKey(m_xLo) + fx * (toKey(m_xHi) - toKey(m_xLo)));
@@ -224,6 +231,7 @@ void PlotView::mousePressEvent(QMouseEvent* event) {
     if (event->button() == Qt::LeftButton) {
         m_panning = true;
         m_lastPan = event->position();
+        m_pressAt = event->position();
         setCursor(Qt::ClosedHandCursor);
         event->accept();
         return;
@@ -246,6 +254,9 @@ void PlotView::mouseReleaseEvent(QMouseEvent* event) {
         m_panning = false;
         unsetCursor();
         event->accept();
+        if ((event->position() - m_pressAt).manhattanLength() <= 3) {
+            emit clicked(event->position());
+        }
         return;
     }
     QChartView::mouseReleaseEvent(event);

@@ -11,6 +11,7 @@
 #include <QPointF>
 #include <QSize>
 #include <QString>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -93,6 +94,10 @@ public:
     void pan(QPointF delta);
     /// The hover readout at widget pixel `at` (empty outside the plot area).
     QString hoverText(QPointF at) const;
+    /// A plot whose x axis is not a frequency (the trade-off view) says what is under the cursor
+    /// itself: `text` gets the widget pixel and returns the readout (empty: none). The
+    /// crosshair and the box stay the plot's.
+    void setHoverFormatter(std::function<QString(QPointF)> text);
 
     /// Writes the chart as PNG or SVG (by the suffix of `path`), atomically.
     /// Returns false with a message in `error` if the suffix is neither or writing fails.
@@ -118,6 +123,8 @@ signals:
     /// The plot area changed size or the user zoomed: data set with setData should be set again
     /// (decimation and simplification follow the visible ranges and the plot area in pixels).
     void columnsChanged();
+    /// A left click that did not pan (press and release within 3 pixels), at widget pixel `at`.
+    void clicked(QPointF at);
 
 protected:
     void wheelEvent(QWheelEvent* event) override;
@@ -159,6 +166,8 @@ private:
     bool m_draft = false;
     bool m_panning = false;
     QPointF m_lastPan;
+    QPointF m_pressAt;
+    std::function<QString(QPointF)> m_hoverFormatter;
     QPointF m_hover{-1, -1};
 
 private:

@@ -11,6 +11,7 @@
 #include <QScatterSeries>
 #include <QShowEvent>
 #include <QSignalBlocker>
+#include <QTabWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QValueAxis>
@@ -26,6 +27,7 @@
 #include "ui/number_format.h"
 #include "ui/plot_helper.h"
 #include "ui/requirement_masks.h"
+#include "ui/tradeoff_view.h"
 
 namespace waterbed::ui {
 
@@ -64,7 +66,9 @@ QString num(double v, int precision = 4) {
 PlotsWidget::PlotsWidget(DesignDocument* doc, QWidget* parent) : QWidget(parent), m_doc(doc) {
     createPlots();
     QWidget* waterbed = buildWaterbed();
-    auto* grid = new QGridLayout(this);
+    m_responses = new QWidget();
+    m_responses->setObjectName(QStringLiteral("responses"));
+    auto* grid = new QGridLayout(m_responses);
     grid->setContentsMargins(0, 0, 0, 0);
     grid->addWidget(m_qPlot, 0, 0);
     grid->addWidget(m_sPlot, 0, 1);
@@ -76,6 +80,25 @@ PlotsWidget::PlotsWidget(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     grid->setRowStretch(1, 1);
     grid->setColumnStretch(0, 1);
     grid->setColumnStretch(1, 1);
+    // Issue 16 sec. 3: the trade-off is a view of its own, one tab away from the responses it
+    // trades (a fifth plot in the grid would shrink the four below their readable size).
+    m_tradeoff = new TradeoffView(m_doc);
+    m_tradeoff->setObjectName(QStringLiteral("tradeoff"));
+    m_tabs = new QTabWidget();
+    m_tabs->setObjectName(QStringLiteral("plotTabs"));
+    m_tabs->setDocumentMode(true);
+    m_tabs->addTab(m_responses, tr("&Responses"));
+    m_tabs->addTab(m_tradeoff, tr("&Trade-off"));
+    m_tabs->setTabToolTip(1, tr("Peak amplification against attenuation as alpha sweeps, per "
+                                "design family; click a point to apply it"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_tabs);
+    connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
+        if (m_stale && m_responses->isVisible()) {
+            refresh();
+        }
+    });
 
     connect(m_doc, &DesignDocument::changed, this, &PlotsWidget::refresh);
     // A wider plot area needs more points: decimation follows the pixel columns.
@@ -92,6 +115,7 @@ PlotsWidget::PlotsWidget(DesignDocument* doc, QWidget* parent) : QWidget(parent)
     refresh();
     refreshReadout();
     new RequirementMasks(m_sPlot, m_doc, this);  // issue 16: the requirements on the plots
+    new RobustMask(m_rPlot, m_doc, this);
     auto* masks = new RequirementMasks(m_wPlot, m_doc, this, kLn10Over20, false);
     connect(this, &PlotsWidget::waterbedDbChanged, masks,
             [masks](bool db) { masks->setUnit(db ? 1.0 : kLn10Over20); });
@@ -192,10 +216,15 @@ QList<PlotView*> PlotsWidget::plots() const {
     return {m_qPlot, m_sPlot, m_wPlot, m_rPlot};
 }
 
+void PlotsWidget::showTradeoff(bool on) {
+    m_tabs->setCurrentWidget(on ? static_cast<QWidget*>(m_tradeoff) : m_responses);
+}
+
 void PlotsWidget::fitAll() {
     for (PlotView* v : plots()) {
         v->fit();
     }
+    m_tradeoff->plot()->fit();
 }
 
 void PlotsWidget::setPresentation(bool on) {
@@ -203,6 +232,7 @@ void PlotsWidget::setPresentation(bool on) {
     for (PlotView* v : plots()) {
         v->setPresentation(on);
     }
+    m_tradeoff->plot()->setPresentation(on);
     highlight(m_highlight);  // pen widths depend on both
 }
 
@@ -291,7 +321,8 @@ void PlotsWidget::highlight(CurveId curve) {
 
 void PlotsWidget::refresh() {
     m_refreshPending = false;
-    if (!isVisible()) {
+    // Hidden, or behind the Trade-off tab.
+    if (!isVisible() || !m_responses->isVisible()) {
         m_stale = true;
         return;
     }

@@ -1,8 +1,10 @@
 #pragma once
 /// @file
 /// The live plots of the design window: Q (magnitude and phase), sensitivity, waterbed (with the
-/// Bode-integral readouts) and robust stability. Reads a DesignDocument; the series set is created
-/// once and only its points are replaced on every change.
+/// Bode-integral readouts) and robust stability on the "Responses" tab, and the waterbed
+/// trade-off of issue 16 sec. 3 (ui/tradeoff_view.h) on the "Trade-off" tab. Reads a
+/// DesignDocument; the series set is created once and only its points are replaced on every
+/// change.
 
 #include <QWidget>
 #include <optional>
@@ -15,11 +17,13 @@ class QCheckBox;
 class QLabel;
 class QLineSeries;
 class QScatterSeries;
+class QTabWidget;
 
 namespace waterbed::ui {
 
 class DesignDocument;
 class PlotView;
+class TradeoffView;
 
 class PlotsWidget : public QWidget {
     Q_OBJECT
@@ -48,7 +52,11 @@ public:
     /// CurveId::None returns every curve to normal.
     void highlight(CurveId curve);
 
+    /// The four response plots (not the trade-off's).
     QList<PlotView*> plots() const;
+    TradeoffView* tradeoff() const { return m_tradeoff; }
+    /// Shows the Responses (false) or the Trade-off tab (true).
+    void showTradeoff(bool on);
     void fitAll();
     void setPresentation(bool on);
 
@@ -101,6 +109,9 @@ private:
     QLineSeries* m_rQ;
     QLineSeries* m_rBound;
     QLabel* m_readout;
+    QTabWidget* m_tabs;
+    QWidget* m_responses;
+    TradeoffView* m_tradeoff;
 };
 
 }  // namespace waterbed::ui

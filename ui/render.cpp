@@ -7,25 +7,35 @@
 #include "ui/file_controller.h"
 #include "ui/loop_editor.h"
 #include "ui/main_window.h"
+#include "ui/plots_widget.h"
 #include "ui/simulation_tab.h"
+#include "ui/tradeoff_view.h"
 
 namespace waterbed::ui {
 
 namespace {
 
-QImage renderWindow(const Project& project, const QSize& size, bool loopTab) {
+enum class Front { Design, Loop, Tradeoff };
+
+QImage renderWindow(const Project& project, const QSize& size, Front front) {
     DesignDocument doc(project);
     MainWindow window(&doc);
     window.files()->setInteractive(false);  // headless: never a dialog
     window.files()->setAutosaveInterval(0);
-    if (loopTab) {
+    if (front == Front::Loop) {
         window.tabs()->setCurrentWidget(window.loopEditor());
+    }
+    if (front == Front::Tradeoff) {
+        window.plots()->showTradeoff(true);
     }
     window.resize(size);
     window.show();
     // Let the layouts settle and the charts lay out their axes before grabbing.
     QApplication::processEvents();
     doc.waitForAnalysis();
+    if (front == Front::Tradeoff) {
+        window.plots()->tradeoff()->waitForSweep();
+    }
     QApplication::processEvents();
     QImage image = window.grab().toImage();
     window.close();
@@ -35,11 +45,15 @@ QImage renderWindow(const Project& project, const QSize& size, bool loopTab) {
 }  // namespace
 
 QImage renderDesignWindow(const Project& project, const QSize& size) {
-    return renderWindow(project, size, false);
+    return renderWindow(project, size, Front::Design);
+}
+
+QImage renderTradeoffTab(const Project& project, const QSize& size) {
+    return renderWindow(project, size, Front::Tradeoff);
 }
 
 QImage renderLoopTab(const Project& project, const QSize& size) {
-    return renderWindow(project, size, true);
+    return renderWindow(project, size, Front::Loop);
 }
 
 QImage renderSimulationTab(const Project& project, const std::optional<sim::Scenario>& scenario,

@@ -16,6 +16,11 @@ namespace waterbed::ui {
 /// @pre a QApplication exists. @throws InputError if the project is invalid.
 QImage renderDesignWindow(const Project& project, const QSize& size);
 
+/// The design window on `project` with the Trade-off tab of its plots (ui/tradeoff_view.h) in
+/// front, once its curves are swept.
+/// @pre a QApplication exists. @throws InputError if the project is invalid.
+QImage renderTradeoffTab(const Project& project, const QSize& size);
+
 /// The design window on `project` with its Loop tab (ui/loop_editor.h) in front.
 /// @pre a QApplication exists. @throws InputError if the project is invalid.
 QImage renderLoopTab(const Project& project, const QSize& size);

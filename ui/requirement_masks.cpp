@@ -9,6 +9,7 @@
 #include <QPen>
 #include <QValueAxis>
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/decibel.h"
@@ -177,6 +178,96 @@ double RequirementMasks::violatedHeightDb() const {
     for (const QAreaSeries* area : m_violated) {
         const QList<QPointF> up = area->upperSeries()->points();
         const QList<QPointF> low = area->lowerSeries()->points();
+        for (qsizetype i = 0; i < std::min(up.size(), low.size()); ++i) {
+            h = std::max(h, up[i].y() - low[i].y());
+        }
+    }
+    return h;
+}
+
+RobustMask::RobustMask(PlotView* plot, DesignDocument* doc, QObject* parent)
+    : QObject(parent),
+      m_plot(plot),
+      m_doc(doc),
+      m_forbidden(maskArea(plot, tr("requirement (forbidden)"), QColor(127, 127, 127, 60),
+                           QColor(127, 127, 127), 1.0)) {
+    connect(doc, &DesignDocument::requirementsChanged, this, &RobustMask::refresh);
+    refresh();
+}
+
+void RobustMask::refresh() {
+    const std::optional<double> r = m_doc->project().requirements.minRobustMargin;
+    const Responses& resp = m_doc->responses();
+    const std::vector<double>& hz = resp.hz;
+    const bool on =
+        r && !hz.empty() && resp.boundDb.size() == hz.size() && resp.qDb.size() == hz.size();
+    m_used = 0;
+    if (on) {
+        // |Q| <= (1 - r) bound, in dB: qDb <= boundDb + 20 log10(1 - r); r < 1 (validated).
+        const double offset = 20.0 * std::log10(1.0 - *r);
+        std::vector<double> limit(hz.size()), excess(hz.size());
+        QList<QPointF> top, bottom;
+        for (std::size_t i = 0; i < hz.size(); ++i) {
+            limit[i] = std::clamp(resp.boundDb[i] + offset, -kTop, kTop);
+            excess[i] = std::clamp(resp.qDb[i], -kTop, kTop) - limit[i];
+            top << QPointF(hz[i], kTop);
+            bottom << QPointF(hz[i], limit[i]);
+        }
+        m_forbidden->upperSeries()->replace(top);
+        m_forbidden->lowerSeries()->replace(bottom);
+        // The contiguous stretches with excess > 0, their ends where the excess crosses zero.
+        const auto crossing = [&](std::size_t a, std::size_t b) {
+            const double t = excess[a] / (excess[a] - excess[b]);
+            return std::pair{hz[a] + t * (hz[b] - hz[a]), limit[a] + t * (limit[b] - limit[a])};
+        };
+        std::size_t i = 0;
+        while (i < hz.size()) {
+            if (excess[i] <= 0) {
+                ++i;
+                continue;
+            }
+            QList<QPointF> up, low;
+            if (i > 0) {
+                const auto [x, y] = crossing(i - 1, i);
+                up << QPointF(x, y);
+                low << QPointF(x, y);
+            }
+            for (; i < hz.size() && excess[i] > 0; ++i) {
+                up << QPointF(hz[i], limit[i] + excess[i]);
+                low << QPointF(hz[i], limit[i]);
+            }
+            if (i < hz.size()) {
+                const auto [x, y] = crossing(i - 1, i);
+                up << QPointF(x, y);
+                low << QPointF(x, y);
+            }
+            if (m_used == m_violated.size()) {
+                m_violated.append(maskArea(m_plot, tr("requirement violated"),
+                                           QColor(kRed.red(), kRed.green(), kRed.blue(), 150), kRed,
+                                           1.5));
+            }
+            QAreaSeries* area = m_violated[m_used++];
+            area->upperSeries()->replace(up);
+            area->lowerSeries()->replace(low);
+            area->setVisible(true);
+        }
+    } else {
+        m_forbidden->upperSeries()->clear();
+        m_forbidden->lowerSeries()->clear();
+    }
+    m_forbidden->setVisible(on);
+    for (qsizetype k = m_used; k < m_violated.size(); ++k) {
+        m_violated[k]->setVisible(false);
+        m_violated[k]->upperSeries()->clear();
+        m_violated[k]->lowerSeries()->clear();
+    }
+}
+
+double RobustMask::violatedHeightDb() const {
+    double h = 0;
+    for (int k = 0; k < m_used; ++k) {
+        const QList<QPointF> up = m_violated[k]->upperSeries()->points();
+        const QList<QPointF> low = m_violated[k]->lowerSeries()->points();
         for (qsizetype i = 0; i < std::min(up.size(), low.size()); ++i) {
             h = std::max(h, up[i].y() - low[i].y());
         }

@@ -6,6 +6,7 @@
 /// peak-|S| cap the region above Y dB; shaded grey with a grey outline (a 4 Hz band is a pixel or
 /// two wide on the log axis), and a violated requirement is filled red between its limit and
 /// the curve, outlined in red (one area per violated requirement, made as needed).
+/// RobustMask draws the robust-margin requirement the same way on the Robust stability plot.
 
 #include <QColor>
 #include <QList>
@@ -55,6 +56,29 @@ private:
     double m_unit;
     bool m_withS;
     QList<QAreaSeries*> m_violated;  // the first violatedCount() are in use
+};
+
+/// The requirement "robust-stability margin at least r" (core/requirements.h: max |Q| / bound
+/// <= 1 - r) on the Robust stability plot: forbidden above the bound lowered by
+/// -20 log10(1 - r) dB, shaded grey, and every stretch where |Q| enters it filled red between
+/// the limit and |Q| (one area per contiguous stretch, so a met stretch draws no red outline).
+class RobustMask : public QObject {
+    Q_OBJECT
+public:
+    RobustMask(PlotView* plot, DesignDocument* doc, QObject* parent = nullptr);
+    void refresh();
+    QAreaSeries* forbidden() const { return m_forbidden; }
+    /// The greatest height (dB) of the red areas: > 0 where |Q| enters the forbidden region.
+    double violatedHeightDb() const;
+    /// The red areas in use.
+    int violatedCount() const { return m_used; }
+
+private:
+    PlotView* m_plot;
+    DesignDocument* m_doc;
+    QAreaSeries* m_forbidden;
+    QList<QAreaSeries*> m_violated;
+    int m_used = 0;
 };
 
 }  // namespace waterbed::ui
