@@ -85,7 +85,8 @@ TradeoffPoint tradeoffPoint(const QDesign& q, const Requirements& req);
 TradeoffAxis tradeoffAxis(const Requirements& req);
 
 /// The whole trade-off of `current` under `req` (validated by the caller, e.g. buildProject).
-/// About 1 ms per design at 10 bands (bench/tune_bench: BM_Tradeoff).
+/// About 2.5 ms per design at 10 bands with band requirements, 6 ms without (designMetrics);
+/// CPU times of bench/tune_bench (tradeoffSweep, tradeoffWaferStage).
 /// @pre points >= 2.
 Tradeoff computeTradeoff(const DesignSpec& current, const Requirements& req,
                          int points = kTradeoffPoints);
