@@ -24,6 +24,7 @@ add_library(waterbed_core STATIC
   number_scan.cpp
   requirements.cpp
   tuner.cpp
+  tradeoff.cpp
   quantize.cpp
   target_dob.cpp
 )
