@@ -7,6 +7,7 @@ add_executable(app_tests
   cli_limits_test.cpp
   cli_benchmark_test.cpp
   cli_tune_test.cpp
+  cli_arith_test.cpp
 )
 target_include_directories(app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(app_tests PRIVATE waterbed_io GTest::gtest_main)

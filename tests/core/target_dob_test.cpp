@@ -67,7 +67,10 @@ TEST(TargetDob, SignalFormat) {
     EXPECT_EQ(signalFractionLength(s), 10);
     EXPECT_EQ(fullScaleFor(3.0), 8.0);
     EXPECT_EQ(fullScaleFor(4.0), 8.0);
-    EXPECT_EQ(fullScaleFor(1e-6), std::ldexp(1.0, -10));
+    EXPECT_EQ(fullScaleFor(1e-6), std::ldexp(1.0, -18));  // 2^-19 < 2e-6 <= 2^-18
+    EXPECT_EQ(fullScaleFor(1e-9), std::ldexp(1.0, -20));  // clamped to the allowed range
+    EXPECT_EQ(fullScaleFor(1e9), std::ldexp(1.0, 20));
+    EXPECT_EQ(fullScaleFor(0.0), std::ldexp(1.0, -20));
     EXPECT_EQ(toSignalCode(0.5, 15, 16), 16384);
     EXPECT_EQ(toSignalCode(-0.5 / 32768.0, 15, 16), -1);  // half away from zero
     EXPECT_EQ(toSignalCode(1.0, 15, 16), 32767);

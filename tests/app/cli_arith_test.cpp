@@ -1,0 +1,117 @@
+// The whole loop on the target (issue 17, section 3): `waterbed simulate --arith` runs the fixed
+// DOB with its filters in the target arithmetic, the plant in double. The issue's example: six
+// bands at 1.0-1.5 kHz with alpha = 0.9995 at 26.4 kHz is fine in double, float32 and 32-bit
+// fixed point, and fails in 16 bits; `waterbed design --arith q15` warns about it before export.
+
+#include <gtest/gtest.h>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include "test_util.h"
+
+namespace waterbed::app {
+namespace {
+
+using test::ProcessResult;
+using test::runWaterbed;
+
+/// The cluster on the 26.4 kHz plant of O Fig. 5, 4 s (105,600 samples) of two tones in the
+/// bands plus sensor noise.
+QStringList cluster(const QString& command) {
+    QStringList a{command, "--preset", "o-fig5-five-band", "--alpha", "0.9995", "--m", "2"};
+    for (const char* hz : {"1000", "1100", "1200", "1300", "1400", "1500"}) {
+        a << "--band" << hz;
+    }
+    return a;
+}
+
+QJsonObject simulate(const QString& arith) {
+    const ProcessResult r =
+        runWaterbed(cluster("simulate") + QStringList{"--seconds", "4", "--tone", "1000:1e-4",
+                                                      "--tone", "1300:1e-4", "--noise", "1e-7",
+                                                      "--arith", arith, "--json"});
+    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+    return QJsonDocument::fromJson(r.out).object();
+}
+
+bool anyWarningContains(const QJsonObject& o, const QString& text) {
+    for (const QJsonValue& w : o["warnings"].toArray()) {
+        if (w.toString().contains(text)) {
+            return true;
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
+TEST(CliArith, DesignWarnsAboutSixteenBitsBeforeExport) {
+    const ProcessResult q15 =
+        runWaterbed(cluster("design") + QStringList{"--arith", "q15", "--json"});
+    ASSERT_EQ(q15.exitCode, 0) << q15.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(q15.out).object();
+    EXPECT_TRUE(anyWarningContains(o, QStringLiteral("implementation Q16 auto: attenuation at")));
+    const QJsonArray bands = o["implementation"].toObject()["bands"].toArray();
+    ASSERT_EQ(bands.size(), 6);
+    for (const QJsonValue& b : bands) {
+        EXPECT_TRUE(b.toObject()["shortOfMargin"].toBool());
+    }
+    // float32 fills the notches in too (the 6 dB margin counts from the 100 dB depth cap) but
+    // keeps them 70 dB deep; 16 bits leave less than 35 dB.
+    const ProcessResult f =
+        runWaterbed(cluster("design") + QStringList{"--arith", "float32", "--json"});
+    ASSERT_EQ(f.exitCode, 0);
+    const QJsonArray fb =
+        QJsonDocument::fromJson(f.out).object()["implementation"].toObject()["bands"].toArray();
+    ASSERT_EQ(fb.size(), 6);
+    for (int i = 0; i < 6; ++i) {
+        EXPECT_LT(fb[i].toObject()["attenuationDb"].toDouble(), -70.0) << i;
+        EXPECT_GT(bands[i].toObject()["attenuationDb"].toDouble(), -35.0) << i;
+    }
+}
+
+TEST(CliArith, SixteenBitsFailOnTheTargetWhereDoubleAndFloat32DoNot) {
+    const QJsonObject d = simulate(QStringLiteral("double"))["target"].toObject();
+    const QJsonObject f = simulate(QStringLiteral("float32"))["target"].toObject();
+    const QJsonObject q31 = simulate(QStringLiteral("q31"))["target"].toObject();
+    const QJsonObject qo = simulate(QStringLiteral("q15"));
+    const QJsonObject q = qo["target"].toObject();
+    for (const QJsonObject* t : {&d, &f, &q31, &q}) {
+        ASSERT_EQ(t->value("samples").toInteger(), 105600);
+        // The double DOB takes the two tones out: 3 sigma 60 dB below the baseline's.
+        EXPECT_LT(t->value("sigma3Double").toDouble(),
+                  1e-3 * t->value("sigma3Baseline").toDouble());
+    }
+    // double on the target is the reference itself: no round-off floor at all.
+    EXPECT_EQ(d["residualRms"].toDouble(), 0.0);
+    EXPECT_FALSE(d["failed"].toBool());
+    // float32 and 32 bits: a round-off floor far below the residual, nothing else.
+    for (const QJsonObject* t : {&f, &q31}) {
+        EXPECT_GT(t->value("residualRms").toDouble(), 0.0);
+        EXPECT_LT(t->value("residualRms").toDouble(), 0.2 * t->value("sigma3Double").toDouble());
+        EXPECT_LT(t->value("degradationDb").toDouble(), 1.0);
+        EXPECT_FALSE(t->value("failed").toBool());
+        EXPECT_FALSE(t->value("limitCycle").toBool());
+        EXPECT_FALSE(t->value("saturated").toBool());
+    }
+    // 16 bits: the notches fill in (the residual is 40 dB worse than in double) and the DOB keeps
+    // oscillating with the input off.
+    EXPECT_TRUE(q["failed"].toBool());
+    EXPECT_TRUE(q["degraded"].toBool());
+    EXPECT_GT(q["degradationDb"].toDouble(), 40.0);
+    EXPECT_TRUE(q["limitCycle"].toBool());
+    EXPECT_GT(q["tailPeakTarget"].toDouble(), 1e3 * q["tailPeakDouble"].toDouble());
+    EXPECT_TRUE(anyWarningContains(qo, QStringLiteral("target Q16 auto: limit cycle")));
+    EXPECT_TRUE(anyWarningContains(qo, QStringLiteral("target Q16 auto: steady-state 3 sigma")));
+}
+
+TEST(CliArith, BadArithIsRefusedByName) {
+    const ProcessResult r = runWaterbed(cluster("simulate") + QStringList{"--arith", "q7.3"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains("--arith")) << r.err.toStdString();
+    EXPECT_TRUE(r.out.isEmpty());
+}
+
+}  // namespace waterbed::app
