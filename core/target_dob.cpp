@@ -37,6 +37,9 @@ std::int64_t toSignalCode(double v, int frac, int wordLength) {
     if (s <= -lim) {
         return -(std::int64_t{1} << (wordLength - 1));
     }
+    // Half away from zero as the exported C's waterbed_dob_from_double does it (no libm there):
+    // the same codes from the same doubles, which the bit-exact C test relies on.
+    // NOLINTNEXTLINE(bugprone-incorrect-roundings)
     return s >= 0.0 ? static_cast<std::int64_t>(s + 0.5) : -static_cast<std::int64_t>(-s + 0.5);
 }
 
