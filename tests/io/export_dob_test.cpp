@@ -1,6 +1,7 @@
 // The C reference implementation of one DOB step (io/export.h, issue 17), compiled with
 // -std=c99 -Wall -Wextra -Werror -pedantic by gcc and clang, closed around the wafer-stage plant
-// for 1e5 samples of a tone + noise, against the core's FixedDob in the same loop.
+// for 1e5 samples of a tone + noise, against the core's FixedDob in the same loop (the fixed-point
+// round-off bound also on the five-band and active-suspension loops, which do not saturate).
 #include <gtest/gtest.h>
 
 #include <QStandardPaths>
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/presets.h"
@@ -26,19 +28,36 @@ constexpr int kSamples = 100000;
 
 struct Loop {
     sim::LtiCoeffs plant, ctrl;
-    std::vector<double> d;  ///< output disturbance: 100 Hz tone + Gaussian noise
+    std::vector<double> d;  ///< output disturbance: a unit tone + Gaussian noise
 };
 
-Loop waferLoop(const BuiltProject& b) {
+/// Which loop a case closes: a preset's plant and controller, and the output disturbance
+/// sin(2 pi toneHz k / fs) + N(0, noise^2) (seed 17), fs the preset's. The default is the
+/// wafer-stage loop with its 100 Hz band.
+struct LoopSpec {
+    std::string preset = "wafer-stage";
+    double toneHz = 100.0;
+    double noise = 0.1;
+};
+
+Loop makeLoop(const BuiltProject& b, double fs, double toneHz, double noise) {
     Loop l;
     l.plant = sim::LtiCoeffs::fromTransferFunction(b.loop.plant, "plant");
     l.ctrl = sim::LtiCoeffs::fromTransferFunction(b.loop.controller, "controller");
     std::mt19937_64 rng(17);
-    std::normal_distribution<double> n(0.0, 0.1);
+    std::normal_distribution<double> n(0.0, noise);
     for (int k = 0; k < kSamples; ++k) {
-        l.d.push_back(std::sin(2.0 * 3.14159265358979323846 * 100.0 * k / 2500.0) + n(rng));
+        l.d.push_back(std::sin(2.0 * 3.14159265358979323846 * toneHz * k / fs) + n(rng));
     }
     return l;
+}
+
+Loop makeLoop(const BuiltProject& b, const LoopSpec& s) {
+    return makeLoop(b, preset(s.preset).design.fs, s.toneHz, s.noise);
+}
+
+Loop waferLoop(const BuiltProject& b) {
+    return makeLoop(b, LoopSpec{});
 }
 
 /// y of the loop with the core's FixedDob; `inject` (optional) puts an impulse into the DOB.
@@ -408,24 +427,29 @@ void writePythonExport(const DobCase& s, const std::string& arith) {
 }
 
 /// A fixed-point case: the header (coefficients and the integer DOB step), a C driver closing
-/// the wafer-stage loop that prints y and the codes of y, u_c and u of every sample, and the
-/// core's TargetDob on the same quantized filters.
+/// the loop of `ls` (default: the wafer stage) that prints y and the codes of y, u_c and u of
+/// every sample, and the core's TargetDob on the same quantized filters.
 struct FixedCase {
-    BuiltProject built = buildProject(preset("wafer-stage"));
-    Loop loop = waferLoop(built);
+    LoopSpec loopSpec;
+    BuiltProject built;
+    Loop loop;
     QTemporaryDir dir;
     ImplementationReport report;
     ImplementationSpec spec;
     int delay = 0;
+    double largestSignal = 0.0;  ///< of the double loop: max |y|, |u|, |u_c|, |d_hat|, peaks
 
     explicit FixedCase(const std::string& arith,
                        SectionStructure structure = SectionStructure::Df2t,
-                       Rounding rounding = Rounding::Round) {
+                       Rounding rounding = Rounding::Round, LoopSpec ls = {})
+        : loopSpec(std::move(ls)),
+          built(buildProject(preset(loopSpec.preset))),
+          loop(makeLoop(built, loopSpec)) {
         spec = parseArith(arith, ImplementationSpec{}, "--arith");
         spec.structure = structure;
         spec.rounding = rounding;
         report = analyzeImplementation(built.loop.q, built.loop.zmPhatInv, spec);
-        ExportBundle b = makeExportBundle("wafer-stage", built.loop.q, built.inverse, {});
+        ExportBundle b = makeExportBundle(loopSpec.preset, built.loop.q, built.inverse, {});
         delay = b.dobDelay;
         // The signal full scale from the double loop's largest signal (as simulate --arith does).
         std::vector<double> peaks;
@@ -436,9 +460,10 @@ struct FixedCase {
         for (double p : peaks) {
             peak = std::max(peak, p);
         }
-        spec.signalFullScale = fullScaleFor(std::max(peak, maxAbs(y)));
-        std::printf("%s: largest signal of the double loop %.4g, full scale %.4g\n", arith.c_str(),
-                    std::max(peak, maxAbs(y)), *spec.signalFullScale);
+        largestSignal = std::max(peak, maxAbs(y));
+        spec.signalFullScale = fullScaleFor(largestSignal);
+        std::printf("%s %s: largest signal of the double loop %.4g, full scale %.4g\n",
+                    loopSpec.preset.c_str(), arith.c_str(), largestSignal, *spec.signalFullScale);
         report.spec = spec;
         quantizeBundle(b, report);
         EXPECT_TRUE(test::writeFile(dir.filePath("dob.h"), renderExport(b, ExportFormat::C)));
@@ -466,6 +491,7 @@ struct FixedRun {
     std::vector<double> y;
     std::vector<std::array<std::int64_t, 3>> codes;  ///< y, u_c, u
     std::int64_t wordSat = 0, accSat = 0;
+    bool countsRead = true;  ///< C run: the saturation counters were printed (core: always)
 };
 
 /// The loop with the core's integer engine.
@@ -515,7 +541,8 @@ FixedRun cFixedRun(const QString& cc, const FixedCase& c) {
         }
     }
     const QList<QByteArray> sat = p.readAllStandardError().trimmed().split(' ');
-    if (sat.size() == 2) {
+    r.countsRead = sat.size() == 2;
+    if (r.countsRead) {
         r.wordSat = sat[0].toLongLong();
         r.accSat = sat[1].toLongLong();
     }
@@ -632,7 +659,8 @@ TEST(ExportDob, FixedPointCIsBitExactWithTheCoreEngine) {
 /// The wafer-stage loop needs 23 bits between its measured y (max 1.5) and its largest internal
 /// signal (7.6e6, the double loop's peaks): one signal format cannot hold both, so even 32-bit
 /// words saturate, and the engine must say so (saturation counts); the round-off bound
-/// (fixedBound) holds only without saturation and is checked when a run has none.
+/// (fixedBound) holds only without saturation (FixedPointIsWithinTheDerivedBoundWithoutSaturation
+/// checks it on loops that do not saturate).
 TEST(ExportDob, FixedPointSaturationOfOneSignalFormatIsReported) {
     for (const char* a : {"q31", "q23"}) {
         SCOPED_TRACE(a);
@@ -651,6 +679,81 @@ TEST(ExportDob, FixedPointSaturationOfOneSignalFormatIsReported) {
             EXPECT_GT(diff, 0.1 * maxAbs(ref));  // saturation is visible in y, not a rounding
         }
         EXPECT_GT(fx.wordSat, 0);
+    }
+}
+
+/// The largest |code| of y, u_c and u: the conversions toSignalCode / waterbed_dob_from_double
+/// saturate without counting, so a run without saturation also needs these below the word's limit.
+std::int64_t maxCode(const FixedRun& r) {
+    std::int64_t m = 0;
+    for (const auto& c : r.codes) {
+        for (std::int64_t v : c) {
+            m = std::max(m, v < 0 ? -v : v);
+        }
+    }
+    return m;
+}
+
+/// fixedBound on loops whose signals one format holds: the automatic full scale (FixedCase, from
+/// the double loop's largest signal) leaves no saturation, so |y_fixed - y_double| must stay
+/// within the derived bound, for the core's engine and for the compiled C (bit-exact with it,
+/// FixedPointCIsBitExactWithTheCoreEngine, but checked here on its own output). The loops: the
+/// five-band preset (C = 0, P = z^-2, Q of five sharp bands at alpha 0.995) with a tone at its
+/// 900 Hz band, and the active suspension (25th-order plant, FIR selective inverse, m = 8) with a
+/// tone at its 70 Hz band, unit amplitude + N(0, 0.1^2). Measured on both: no saturation for q31,
+/// q23 (round and floor) and q15 (docs/export-formats.md has the figures). The bound needs m > 0:
+/// FixedDob::inject puts an error of u into u's history, which is where an error of u_c or of
+/// Q's gain goes only when d_r uses z^-m u (m = 0 uses u_c - d_hat of the previous sample).
+TEST(ExportDob, FixedPointIsWithinTheDerivedBoundWithoutSaturation) {
+    struct Variant {
+        const char* arith;
+        Rounding rounding;
+    };
+    for (const LoopSpec& ls :
+         {LoopSpec{"o-fig5-five-band", 900.0, 0.1}, LoopSpec{"active-suspension", 70.0, 0.1}}) {
+        for (const Variant& v :
+             {Variant{"q31", Rounding::Round}, Variant{"q23", Rounding::Round},
+              Variant{"q23", Rounding::Floor}, Variant{"q15", Rounding::Round}}) {
+            const std::string name =
+                ls.preset + " " + v.arith + (v.rounding == Rounding::Floor ? " floor" : " round");
+            SCOPED_TRACE(name);
+            FixedCase c(v.arith, SectionStructure::Df2t, v.rounding, ls);
+            ASSERT_GT(c.delay, 0);
+            const std::vector<double> ref = doubleRun(c);
+            const double bound = fixedBound(c, ref);
+            // A bound of 0 or infinity (or NaN) would make the check below meaningless.
+            ASSERT_TRUE(std::isfinite(bound));
+            ASSERT_GT(bound, 0.0);
+            const std::int64_t codeLimit = (std::int64_t{1} << (c.spec.wordLength - 1)) - 1;
+            const FixedRun core = coreFixedRun(c.loop, c.target());
+            EXPECT_EQ(core.wordSat, 0);
+            EXPECT_EQ(core.accSat, 0);
+            EXPECT_LT(maxCode(core), codeLimit);
+            const double diff = maxDiff(core.y, ref);
+            std::printf(
+                "%s: S = %d, max |y| %.4g, saturations %lld / %lld, core max |y_fixed - "
+                "y_double| = %.4g, bound %.4g, ratio %.4f\n",
+                name.c_str(), signalFractionLength(c.spec), maxAbs(ref),
+                static_cast<long long>(core.wordSat), static_cast<long long>(core.accSat), diff,
+                bound, diff / bound);
+            EXPECT_GT(diff, 0.0);  // the integer loop did round
+            EXPECT_LE(diff, bound);
+            for (const QString& cc : compilers()) {
+                SCOPED_TRACE(cc.toStdString());
+                const FixedRun r = cFixedRun(cc, c);
+                ASSERT_EQ(r.y.size(), static_cast<std::size_t>(kSamples));
+                ASSERT_TRUE(r.countsRead);
+                EXPECT_EQ(r.wordSat, 0);
+                EXPECT_EQ(r.accSat, 0);
+                EXPECT_LT(maxCode(r), codeLimit);
+                const double cdiff = maxDiff(r.y, ref);
+                std::printf("%s: %s max |y_C - y_double| = %.4g, bound %.4g, ratio %.4f\n",
+                            name.c_str(), QFileInfo(cc).fileName().toStdString().c_str(), cdiff,
+                            bound, cdiff / bound);
+                EXPECT_GT(cdiff, 0.0);
+                EXPECT_LE(cdiff, bound);
+            }
+        }
     }
 }
 
