@@ -25,6 +25,7 @@
 #include "core/waterbed_metrics.h"
 #include "ui/design_document.h"
 #include "ui/number_format.h"
+#include "ui/palette.h"
 #include "ui/plot_helper.h"
 #include "ui/requirement_masks.h"
 #include "ui/tradeoff_view.h"
@@ -38,15 +39,6 @@ constexpr double kLn10Over20 = 2.302585092994046 / 20.0;
 constexpr double kDbLo = waterbed::kDbFloor;
 constexpr double kDbHi = -waterbed::kDbFloor;
 constexpr double kPhaseLimit = 1e6;
-
-// Colours that read on light and dark backgrounds alike.
-const QColor kBlue(0x1f, 0x77, 0xb4);
-const QColor kOrange(0xff, 0x7f, 0x0e);
-const QColor kGreen(0x2c, 0xa0, 0x2c);
-const QColor kRed(0xd6, 0x27, 0x28);
-const QColor kGrey(0x7f, 0x7f, 0x7f);
-const QColor kPurple(0x94, 0x67, 0xbd);  // snapshot "B"
-const QColor kBrown(0x8c, 0x56, 0x4b);   // the quantized design (issue 17)
 
 // The waterbed readout: word-wrapped, but without height-for-width (which QLabel turns on with
 // every setText of a wrapping label). The scroll area around the plots sizes a height-for-width

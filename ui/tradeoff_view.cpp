@@ -20,6 +20,7 @@
 #include "ui/curve_points.h"
 #include "ui/design_document.h"
 #include "ui/number_format.h"
+#include "ui/palette.h"
 #include "ui/plot_helper.h"
 
 namespace waterbed::ui {
@@ -31,14 +32,6 @@ constexpr int kDebounceMs = 200;
 /// Points of tradeoffFamilies at most: direct, multi-Q, eta, detuned, current.
 constexpr int kMaxFamilies = 5;
 constexpr double kPickPx = 12.0;
-
-const QColor kBlue(0x1f, 0x77, 0xb4);
-const QColor kOrange(0xff, 0x7f, 0x0e);
-const QColor kGreen(0x2c, 0xa0, 0x2c);
-const QColor kPurple(0x94, 0x67, 0xbd);
-const QColor kBrown(0x8c, 0x56, 0x4b);
-const QColor kRed(0xd6, 0x27, 0x28);
-const QColor kGrey(0x7f, 0x7f, 0x7f);
 
 QString num(double v, int significant = 4) {
     return readableNumber(v, significant);
