@@ -83,6 +83,72 @@ QString targetText(const sim::TargetSimResult& t) {
     return s;
 }
 
+/// `targetAdaptive` of `simulate --arith --json` (sim::simulateTargetAdaptive).
+QJsonObject targetAdaptiveJson(const sim::TargetAdaptiveResult& t) {
+    const auto num = [](double v, const char* f) {
+        return io::finiteJson(v, std::string("targetAdaptive.") + f);
+    };
+    QJsonArray hz;
+    for (double f : t.finalEstimatedHz) {
+        hz.append(num(f, "finalEstimatedHz"));
+    }
+    return QJsonObject{
+        {"arithmetic", QString::fromStdString(t.label)},
+        {"samples", static_cast<qint64>(t.samples)},
+        {"signalFractionLength", t.signalFractionLength},
+        {"signalFullScale", num(t.signalFullScale, "signalFullScale")},
+        {"sigma3Baseline", num(t.sigma3Baseline, "sigma3Baseline")},
+        {"sigma3Modal", num(t.sigma3Modal, "sigma3Modal")},
+        {"sigma3Double", num(t.sigma3Double, "sigma3Double")},
+        {"sigma3Target", num(t.sigma3Target, "sigma3Target")},
+        {"sigma3DoubleLast", num(t.sigma3DoubleLast, "sigma3DoubleLast")},
+        {"sigma3TargetLast", num(t.sigma3TargetLast, "sigma3TargetLast")},
+        {"residualRms", num(t.residualRms, "residualRms")},
+        {"residualMax", num(t.residualMax, "residualMax")},
+        {"degradationDb", num(t.degradationDb, "degradationDb")},
+        {"degradationLastDb", num(t.degradationLastDb, "degradationLastDb")},
+        {"maxFrequencyErrorDouble", num(t.maxFrequencyErrorDouble, "maxFrequencyErrorDouble")},
+        {"maxFrequencyErrorTarget", num(t.maxFrequencyErrorTarget, "maxFrequencyErrorTarget")},
+        {"finalEstimatedHz", hz},
+        {"wordSaturations", static_cast<qint64>(t.wordSaturations)},
+        {"accumulatorSaturations", static_cast<qint64>(t.accumulatorSaturations)},
+        {"qLoads", static_cast<qint64>(t.qLoads)},
+        {"qLoadFailures", static_cast<qint64>(t.qLoadFailures)},
+        {"diverged", t.diverged},
+        {"saturated", t.saturated},
+        {"degraded", t.degraded},
+        {"failed", t.failed}};
+}
+
+QString targetAdaptiveText(const sim::TargetAdaptiveResult& t) {
+    const auto g = [](double v) { return QString::number(v, 'g', 4); };
+    QString s = QStringLiteral(
+                    "\nAdaptive DOB on the target (%1 filters, PAA and plant in double, %2 "
+                    "samples, %3 Q loads):\n")
+                    .arg(QString::fromStdString(t.label))
+                    .arg(t.samples)
+                    .arg(t.qLoads);
+    s += QStringLiteral(
+             "  3 sigma steady: baseline %1, DOB double (modal) %2, double (sections) %3, %4 %5 "
+             "(%6 dB; at the end of the run %7 dB)\n")
+             .arg(g(t.sigma3Baseline), g(t.sigma3Modal), g(t.sigma3Double),
+                  QString::fromStdString(t.label), g(t.sigma3Target), g(t.degradationDb),
+                  g(t.degradationLastDb));
+    s += QStringLiteral(
+             "  round-off floor: residual RMS %1, max %2; frequency error %3 Hz "
+             "(double %4 Hz)\n")
+             .arg(g(t.residualRms), g(t.residualMax), g(t.maxFrequencyErrorTarget),
+                  g(t.maxFrequencyErrorDouble));
+    s += QStringLiteral("  saturations: %1 word, %2 accumulator; verdict: %3%4%5%6\n")
+             .arg(t.wordSaturations)
+             .arg(t.accumulatorSaturations)
+             .arg(t.failed ? QStringLiteral("FAILED") : QStringLiteral("ok"),
+                  t.diverged ? QStringLiteral(", diverged") : QString(),
+                  t.degraded ? QStringLiteral(", degraded") : QString(),
+                  t.saturated ? QStringLiteral(", saturated") : QString());
+    return s;
+}
+
 Tone parseTone(const QString& text, std::size_t index) {
     const std::string field = "--tone[" + std::to_string(index) + "]";
     const QStringList parts = text.split(QLatin1Char(':'));
@@ -255,6 +321,9 @@ void addSimulateOptions(CommandLine& cl) {
                   QStringLiteral("Rebuild Q every N samples (default 1)."), QStringLiteral("N")});
     cl.addOption(
         {QStringLiteral("seed"), QStringLiteral("Random seed (default 1)."), QStringLiteral("N")});
+    cl.addOption({QStringLiteral("arith-fixed-only"),
+                  QStringLiteral("With --arith: run only the fixed DOB on the target, not the "
+                                 "adaptive one (which re-designs Q at every Q update).")});
     cl.addOption({QStringLiteral("injection"),
                   QStringLiteral("Where the tones enter: input (default), output or primary "
                                  "(through the primary path, --primary-path or the project's "
@@ -410,8 +479,10 @@ int runSimulate(const QStringList& args) {
             }
         }
         // --arith: the fixed DOB of the design with its filters in the target arithmetic
-        // (core/sim/target_sim.h); the adaptive run above stays in double.
+        // (core/sim/target_sim.h), then the adaptive DOB with its filters there; the adaptive
+        // run above (the figures outside `target*`) stays in double.
         std::optional<sim::TargetSimResult> target;
+        std::optional<sim::TargetAdaptiveResult> targetAdaptive;
         if (cl.isSet(QStringLiteral("arith")) && run.built) {
             const ImplementationSpec spec = *implementationOf(cl, run);
             for (const std::string& w : implementationReport(run, spec).warnings) {
@@ -421,19 +492,29 @@ int runSimulate(const QStringList& args) {
                                             Sos::fromTransferFunction(run.built->loop.zmPhatInv), s,
                                             spec);
             warnings.insert(warnings.end(), target->warnings.begin(), target->warnings.end());
+            // ... and the adaptive DOB with its filters there (the PAA stays in double).
+            if (!cl.isSet(QStringLiteral("arith-fixed-only"))) {
+                targetAdaptive = sim::simulateTargetAdaptive(desc, s, spec, &r);
+                warnings.insert(warnings.end(), targetAdaptive->warnings.begin(),
+                                targetAdaptive->warnings.end());
+            }
         }
         QJsonObject json = resultJson(r, warnings);  // names any non-finite figure
         if (target) {
             json["target"] = targetJson(*target);
         }
+        if (targetAdaptive) {
+            json["targetAdaptive"] = targetAdaptiveJson(*targetAdaptive);
+        }
         if (csv) {
             csv->commit();
         }
-        writeOutput(
-            QString(),
-            cl.isSet(QStringLiteral("json"))
-                ? jsonBytes(json)
-                : (resultText(r, warnings) + (target ? targetText(*target) : QString())).toUtf8());
+        writeOutput(QString(),
+                    cl.isSet(QStringLiteral("json"))
+                        ? jsonBytes(json)
+                        : (resultText(r, warnings) + (target ? targetText(*target) : QString()) +
+                           (targetAdaptive ? targetAdaptiveText(*targetAdaptive) : QString()))
+                              .toUtf8());
         return int{kOk};
     });
 }

@@ -75,6 +75,8 @@ public:
     void setQ(QuantizedFilter q);
 
     double dHat() const;
+    /// Double arithmetic: FixedDob::peaks() (every section's largest |x|, |y|, |state|).
+    const std::vector<double>& doublePeaks() const { return m_double.peaks(); }
     std::int64_t dHatCode() const { return m_dHatCode; }
     const ImplementationSpec& spec() const { return m_spec; }
     int signalFraction() const { return m_sigFrac; }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -921,6 +922,50 @@ QCoeffs computeQ(const std::vector<double>& theta, const std::vector<double>& wR
     q.num.push_back(std::move(num));
     q.den = std::move(den);
     return q;
+}
+
+Sos matchSections(const Sos& next, const Sos& previous) {
+    const std::vector<Biquad>& nx = next.sections();
+    const std::vector<Biquad>& pv = previous.sections();
+    const std::size_t n = nx.size();
+    if (n != pv.size() || n < 2) {
+        return next;
+    }
+    using Triple = std::array<double, 3>;
+    const auto num = [](const Biquad& b) {
+        const double s = std::max({std::abs(b.b0), std::abs(b.b1), std::abs(b.b2)});
+        const double k = s > 0.0 ? 1.0 / s : 1.0;
+        return Triple{b.b0 * k, b.b1 * k, b.b2 * k};
+    };
+    const auto den = [](const Biquad& b) { return Triple{1.0, b.a1 / b.a0, b.a2 / b.a0}; };
+    const auto dist = [](const Triple& a, const Triple& b) {
+        return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
+    };
+    // Greedy nearest assignment per position, numerators and denominators separately.
+    const auto assign = [&](auto key) {
+        std::vector<std::size_t> pick(n);
+        std::vector<char> used(n, 0);
+        for (std::size_t j = 0; j < n; ++j) {
+            const Triple want = key(pv[j]);
+            std::size_t best = n;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!used[i] && (best == n || dist(key(nx[i]), want) < dist(key(nx[best]), want))) {
+                    best = i;
+                }
+            }
+            used[best] = 1;
+            pick[j] = best;
+        }
+        return pick;
+    };
+    const std::vector<std::size_t> pn = assign(num), pd = assign(den);
+    std::vector<Biquad> out(n);
+    for (std::size_t j = 0; j < n; ++j) {
+        const Biquad& bn = nx[pn[j]];
+        const Biquad& bd = nx[pd[j]];
+        out[j] = Biquad{bn.b0, bn.b1, bn.b2, bd.a0, bd.a1, bd.a2};
+    }
+    return Sos(next.gain(), std::move(out));
 }
 
 }  // namespace waterbed::sim

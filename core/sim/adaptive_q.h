@@ -143,6 +143,16 @@ private:
     std::vector<std::complex<double>> m_den, m_xp;  // per pole: residue denominator, 1 / p_i
 };
 
+/// `next` with its numerator and denominator factors re-paired and re-ordered like `previous`
+/// (each position takes the unused factor nearest to the one it had, coefficients normalized),
+/// the same transfer function (the same factors, permuted). For a cascade whose coefficients are
+/// replaced while it runs (the adaptive DOB on the target): a design's pairing of zeros with poles
+/// can flip between two nearly equal designs (measured: the 1000 and 1300 Hz pole pairs of a
+/// two-band Q at alpha 0.9995 swapped sections at a 0.001 Hz change of the estimates), and a
+/// section state kept across such a swap belongs to another filter (a burst to 2.5x the
+/// baseline). Sections counts differing: `next` unchanged.
+Sos matchSections(const Sos& next, const Sos& previous);
+
 /// Q from an admissible theta with the design settings of `spec` (alpha, beta, m, g, method, k0,
 /// eta, fixed zeros; spec.bandsHz is ignored). `wRad` are the frequencies of theta (used only by
 /// the general path). @throws InputError if the design is invalid for these frequencies.

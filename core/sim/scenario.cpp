@@ -197,4 +197,43 @@ double ToneGenerator::next(bool* wasActive) {
     return v;
 }
 
+DisturbanceSource::DisturbanceSource(const Scenario& s, double fs, std::int64_t prerollSamples,
+                                     std::uint64_t sensorSeed, std::uint64_t inputSeed)
+    : m_injection(s.injection),
+      m_sensorStd(s.sensorNoiseStd),
+      m_inputStd(s.inputNoiseStd),
+      m_toneHz(s.tones.size(), 0.0),
+      m_toneActive(s.tones.size(), 0),
+      m_sensor(sensorSeed),
+      m_input(inputSeed) {
+    for (const Tone& t : s.tones) {
+        m_tones.emplace_back(t, fs, prerollSamples);
+    }
+    if (s.injection == Injection::Primary) {
+        m_primary = Df2tFilter(primaryPathFilter(s, fs));
+    }
+}
+
+DisturbanceSource::Sample DisturbanceSource::next() {
+    double dist = 0.0;
+    for (std::size_t i = 0; i < m_tones.size(); ++i) {
+        ToneGenerator& g = m_tones[i];
+        m_toneHz[i] = g.frequencyHz();
+        bool on = false;
+        dist += g.next(&on);
+        m_toneActive[i] = on ? 1 : 0;
+    }
+    const double noise = m_sensorStd > 0.0 ? m_sensorStd * m_sensor.normal() : 0.0;
+    const double inNoise = m_inputStd > 0.0 ? m_inputStd * m_input.normal() : 0.0;
+    switch (m_injection) {
+        case Injection::Input:
+            return {dist + inNoise, 0.0, noise};
+        case Injection::Output:
+            return {inNoise, dist, noise};
+        case Injection::Primary:
+            return {inNoise, m_primary.step(dist), noise};
+    }
+    return {inNoise, dist, noise};
+}
+
 }  // namespace waterbed::sim

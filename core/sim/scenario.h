@@ -11,6 +11,7 @@
 #include "core/project.h"
 #include "core/sim/lti_filter.h"
 #include "core/sim/paa.h"
+#include "core/sim/rng.h"
 
 namespace waterbed::sim {
 
@@ -106,6 +107,35 @@ private:
     double m_phase;
     double m_f;
     std::int64_t m_k;
+};
+
+/// The scenario's disturbance and noise, sample by sample, as every loop of a run sees them: the
+/// tones (from `prerollSamples` before t = 0), the sensor and input noise (NormalRng streams of
+/// the given seeds) and the injection point (Injection::Primary through the primary path).
+class DisturbanceSource {
+public:
+    /// @pre s validated (validateScenario). @throws InputError for a bad primary path.
+    DisturbanceSource(const Scenario& s, double fs, std::int64_t prerollSamples,
+                      std::uint64_t sensorSeed, std::uint64_t inputSeed);
+    struct Sample {
+        double dIn;    ///< at the plant input
+        double dOut;   ///< at the plant output
+        double noise;  ///< sensor noise
+    };
+    /// This sample's values; advances. toneHz() / toneActive() then hold this sample's.
+    Sample next();
+    const std::vector<ToneGenerator>& tones() const { return m_tones; }
+    const std::vector<double>& toneHz() const { return m_toneHz; }
+    const std::vector<char>& toneActive() const { return m_toneActive; }
+
+private:
+    Injection m_injection;
+    double m_sensorStd, m_inputStd;
+    std::vector<ToneGenerator> m_tones;
+    std::vector<double> m_toneHz;
+    std::vector<char> m_toneActive;
+    NormalRng m_sensor, m_input;
+    Df2tFilter m_primary;
 };
 
 }  // namespace waterbed::sim

@@ -104,6 +104,7 @@ LoopDescription LoopDescription::fromProject(const Project& p) {
         }
     }
     d.inverse = LtiCoeffs::fromTransferFunction(b.loop.zmPhatInv, "inverse");
+    d.inverseSos = Sos::fromTransferFunction(b.loop.zmPhatInv);
     if (p.inverse.kind == InverseRule::Kind::Selective) {
         d.inverseLoHz = p.inverse.fitLoHz;
         d.inverseHiHz = p.inverse.fitHiHz;
@@ -146,8 +147,8 @@ SimContext::SimContext(const LoopDescription& desc, const Scenario& scenario, co
       m_sc(resolveScenario(desc, scenario)),
       m_opt(opt),
       m_qSpec(desc.design),
-      m_sensorRng(streamSeed(m_sc.seed, 0)),
-      m_inputRng(streamSeed(m_sc.seed, 1)),
+      m_dist(m_sc, desc.fs, std::llround(m_sc.prerollSeconds * desc.fs), streamSeed(m_sc.seed, 0),
+             streamSeed(m_sc.seed, 1)),
       m_paa(m_sc.paa, m_sc.paa.alpha, desc.fs) {
     const double fs = desc.fs;
     m_total = scenarioSamples(m_sc, fs);
@@ -176,11 +177,6 @@ SimContext::SimContext(const LoopDescription& desc, const Scenario& scenario, co
     }
 
     const std::int64_t preroll = static_cast<std::int64_t>(std::llround(m_sc.prerollSeconds * fs));
-    for (const Tone& t : m_sc.tones) {
-        m_tones.emplace_back(t, fs, preroll);
-    }
-    m_toneHz.assign(nt, 0.0);
-    m_toneActive.assign(nt, 0);
     m_toneX.assign(nt, 0.0);
     m_toneXHz.assign(nt, -1.0);
     m_matchLo.assign(nt, std::numeric_limits<double>::infinity());
@@ -191,9 +187,6 @@ SimContext::SimContext(const LoopDescription& desc, const Scenario& scenario, co
     m_ctrl = Df2tFilter(desc.controller);
     m_inv = Df2tFilter(desc.inverse);
     m_noiseBlock = Df2tFilter(desc.noiseBlock);
-    if (m_sc.injection == Injection::Primary) {
-        m_primary = Df2tFilter(primaryPathFilter(m_sc, fs));
-    }
     if (m_sc.paa.prefilterLoHz > 0.0) {
         m_prefilter =
             Df2tFilter(LtiCoeffs::bandPass(m_sc.paa.prefilterLoHz, m_sc.paa.prefilterHiHz, fs));
@@ -229,6 +222,29 @@ SimContext::SimContext(const LoopDescription& desc, const Scenario& scenario, co
         m_qy[s].assign(m_q.den.size() + 64, 0.0);
     }
 
+    if (m_opt.target) {
+        if (!desc.inverseSos) {
+            throw InputError("implementation",
+                             "implementation: the DOB on the target needs the "
+                             "inverse's sections (LoopDescription::fromProject)");
+        }
+        const ImplementationSpec& t = *m_opt.target;
+        validate(t);
+        if (t.arithmetic == Arithmetic::Fixed && !t.signalFullScale) {
+            throw InputError("implementation.signalFullScale",
+                             "implementation.signalFullScale: the adaptive DOB in fixed point "
+                             "needs a signal full scale; allowed [2^-20, 2^20]");
+        }
+        // Q = 0 (no sections) during the pre-roll: the inverse and the delay line run as in
+        // the double loop (d_hat = 0, so u = u_c); the first Q update loads the designed Q with
+        // zero state, as the double loop's Q starts.
+        QuantizedFilter zero;
+        zero.id = "q";
+        zero.gain = 0.0;
+        m_target.emplace(std::move(zero), quantizeSos(*desc.inverseSos, t, "nominalInverse"),
+                         desc.inverseDelay, t);
+        m_targetCounters.signalFraction = m_target->signalFraction();
+    }
     for (std::int64_t k = 0; k < preroll; ++k) {
         prerollStep();
     }
@@ -288,7 +304,33 @@ SimContext::SimContext(const LoopDescription& desc, const Scenario& scenario, co
     }
 }
 
+void SimContext::loadTargetQ() {
+    // What firmware with the PAA beside its filters does: Q designed from the estimated
+    // frequencies (the core's factored design, so the sections are accurate), quantized for the
+    // target, loaded into the running cascade.
+    DesignSpec spec = m_qSpec;
+    spec.bandsHz.clear();
+    for (double w : m_paa.frequenciesRad()) {
+        spec.bandsHz.push_back(toHz(w, m_desc.fs));
+    }
+    try {
+        const QDesign d = QDesign::design(spec, DesignParts::Evaluation);
+        // Keep each section's poles and zeros where they were, so its state stays its own.
+        m_targetQ = m_targetCounters.qLoads > 0 ? matchSections(d.qSos(), m_targetQ) : d.qSos();
+        m_target->setQ(quantizeSos(m_targetQ, *m_opt.target, "q"));
+        ++m_targetCounters.qLoads;
+    } catch (const InputError&) {
+        ++m_targetCounters.qLoadFailures;  // e.g. two estimates too close: keep the last Q
+    } catch (const NumericError&) {
+        ++m_targetCounters.qLoadFailures;
+    }
+}
+
 void SimContext::rebuildQ() {
+    if (m_target) {
+        loadTargetQ();
+        return;
+    }
     const std::vector<double>& th = m_paa.theta();
     if (m_fast) {
         double x[16];
@@ -440,33 +482,9 @@ double SimContext::qStep(double x) {
     return v;
 }
 
-SimContext::Excitation SimContext::nextExcitation() {
-    double dist = 0.0;
-    for (std::size_t i = 0; i < m_tones.size(); ++i) {
-        ToneGenerator& g = m_tones[i];
-        m_toneHz[i] = g.frequencyHz();
-        bool on = false;
-        dist += g.next(&on);
-        m_toneActive[i] = on ? 1 : 0;
-    }
-    const double noise =
-        m_sc.sensorNoiseStd > 0.0 ? m_sc.sensorNoiseStd * m_sensorRng.normal() : 0.0;
-    const double inNoise =
-        m_sc.inputNoiseStd > 0.0 ? m_sc.inputNoiseStd * m_inputRng.normal() : 0.0;
-    switch (m_sc.injection) {
-        case Injection::Input:
-            return {dist + inNoise, 0.0, noise};
-        case Injection::Output:
-            return {inNoise, dist, noise};
-        case Injection::Primary:
-            return {inNoise, m_primary.step(dist), noise};
-    }
-    return {inNoise, dist, noise};
-}
-
 void SimContext::prerollStep() {
     // Baseline operation before the DOB is switched on: both loops are the baseline loop.
-    const auto [dIn, dOut, noise] = nextExcitation();
+    const auto [dIn, dOut, noise] = m_dist.next();
     for (int loop = 0; loop < 2; ++loop) {
         Df2tFilter& plant = loop == 0 ? m_plantB : m_plant;
         Df2tFilter& ctrl = loop == 0 ? m_ctrlB : m_ctrl;
@@ -475,6 +493,9 @@ void SimContext::prerollStep() {
         plant.step(u + dIn);
         if (loop == 1) {
             m_inv.step(y);
+            if (m_target) {
+                m_target->step(y, u);  // Q = 0: the inverse and the delay line only
+            }
             if (m_hasPrefilter) {
                 m_prefilter.step(y + m_noiseBlock.peek());
             }
@@ -504,18 +525,20 @@ void SimContext::flushFrequencyError(std::size_t i) {
 }
 
 void SimContext::trackFrequencyError() {
-    const std::size_t nt = m_tones.size();
+    const std::vector<double>& toneHz = m_dist.toneHz();
+    const std::vector<char>& toneActive = m_dist.toneActive();
+    const std::size_t nt = toneHz.size();
     std::size_t active = 0;
     for (std::size_t i = 0; i < nt; ++i) {
-        if (!m_toneActive[i]) {
+        if (!toneActive[i]) {
             flushFrequencyError(i);
             continue;
         }
         ++active;
-        if (m_toneHz[i] != m_toneXHz[i]) {
+        if (toneHz[i] != m_toneXHz[i]) {
             flushFrequencyError(i);
-            m_toneXHz[i] = m_toneHz[i];
-            m_toneX[i] = 2.0 * std::cos(toRad(m_toneHz[i], m_desc.fs));
+            m_toneXHz[i] = toneHz[i];
+            m_toneX[i] = 2.0 * std::cos(toRad(toneHz[i], m_desc.fs));
         }
     }
     if (active == 0) {
@@ -527,7 +550,7 @@ void SimContext::trackFrequencyError() {
     };
     if (static_cast<std::size_t>(m_n) >= active) {
         for (std::size_t i = 0; i < nt; ++i) {
-            if (!m_toneActive[i]) {
+            if (!toneActive[i]) {
                 continue;
             }
             double best = m_paa.chebyshevRoot(0);
@@ -544,7 +567,7 @@ void SimContext::trackFrequencyError() {
             const double x = m_paa.chebyshevRoot(j);
             std::size_t best = nt;
             for (std::size_t i = 0; i < nt; ++i) {
-                if (m_toneActive[i] &&
+                if (toneActive[i] &&
                     (best == nt || std::abs(x - m_toneX[i]) < std::abs(x - m_toneX[best]))) {
                     best = i;
                 }
@@ -555,7 +578,7 @@ void SimContext::trackFrequencyError() {
 }
 
 void SimContext::stepOnce() {
-    const auto [dIn, dOut, noise] = nextExcitation();
+    const auto [dIn, dOut, noise] = m_dist.next();
 
     // Baseline loop.
     const double yb = m_plantB.peek() + dOut + noise;
@@ -581,13 +604,20 @@ void SimContext::stepOnce() {
     }
     const double uc = m_ctrl.step(-y);
     double dHat = 0.0;
-    if (m_dobOn) {
+    double u = uc;
+    if (m_dobOn && m_target) {
+        // The DOB's filters on the target: u as the target computes it (its own delay line).
+        u = m_target->step(y, uc);
+        dHat = m_target->dHat();
+        m_targetCounters.peak = std::max(
+            {m_targetCounters.peak, std::abs(y), std::abs(uc), std::abs(u), std::abs(dHat)});
+    } else if (m_dobOn) {
         // m = 0: d_r = Phat^-1 y - u(k) needs u(k), which needs d_hat(k): an algebraic loop.
         // It is solved with the controller part of u and the previous d_hat.
         const double dr = m == 0 ? invY - (uc - m_dHatPrev) : invY - uDelayed;
         dHat = qStep(dr);
+        u = uc - dHat;
     }
-    double u = uc - dHat;
     m_plant.step(u + dIn);
     m_noiseBlock.step(dHat);
     m_dHatPrev = dHat;
@@ -658,7 +688,7 @@ void SimContext::record(double yb, double y, double u, double d, double dHat, do
         for (double wr : m_paa.frequenciesRad()) {
             m_r.freqHz.push_back(toHz(wr, fs));
         }
-        for (double hz : m_toneHz) {
+        for (double hz : m_dist.toneHz()) {
             m_r.trueHz.push_back(hz);
         }
     }
@@ -677,7 +707,7 @@ void SimContext::record(double yb, double y, double u, double d, double dHat, do
         for (double wr : m_paa.frequenciesRad()) {
             r[c++] = toHz(wr, fs);
         }
-        for (double hz : m_toneHz) {
+        for (double hz : m_dist.toneHz()) {
             r[c++] = hz;
         }
         if (m_opt.tracePoints > 0) {
@@ -725,6 +755,18 @@ SimResult SimContext::finish() {
                                 "1e150");
     }
 
+    if (m_target) {
+        SimResult::TargetCounters t = m_targetCounters;
+        t.wordSaturations = m_target->wordSaturations();
+        t.accumulatorSaturations = m_target->accumulatorSaturations();
+        if (m_target->spec().arithmetic == Arithmetic::Double) {
+            for (double p : m_target->doublePeaks()) {
+                t.peak = std::max(t.peak, p);
+            }
+        }
+        r.target = t;
+    }
+
     const double thr = std::max(2.0 * r.sigma3AfterSteady, 0.05 * r.sigma3Before);
     std::int64_t tr = 0;
     for (std::size_t b = 0; b < m_blockSigma.size(); ++b) {
@@ -739,9 +781,10 @@ SimResult SimContext::finish() {
                              " s is above max(2 x steady-state 3 sigma, 5 % of the baseline)");
     }
 
-    for (std::size_t i = 0; i < m_tones.size(); ++i) {
-        if (m_tones[i].active()) {
-            r.finalTrueHz.push_back(m_tones[i].frequencyHz());
+    const std::vector<ToneGenerator>& tones = m_dist.tones();
+    for (std::size_t i = 0; i < tones.size(); ++i) {
+        if (tones[i].active()) {
+            r.finalTrueHz.push_back(tones[i].frequencyHz());
         }
         flushFrequencyError(i);
     }

@@ -19,11 +19,13 @@
 /// from the cancellation. The baseline (no DOB) runs on the same d and n realization.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/design.h"
 #include "core/project.h"
+#include "core/quantize.h"
 #include "core/sim/adaptive_q.h"
 #include "core/sim/lti_filter.h"
 #include "core/sim/metrics.h"
@@ -32,6 +34,7 @@
 #include "core/sim/running_metrics.h"
 #include "core/sim/scenario.h"
 #include "core/sim/trace.h"
+#include "core/target_dob.h"
 
 namespace waterbed::sim {
 
@@ -43,6 +46,9 @@ struct LoopDescription {
     LtiCoeffs plant;       ///< true plant P
     LtiCoeffs controller;  ///< baseline C
     LtiCoeffs inverse;     ///< z^-m Phat^-1
+    /// z^-m Phat^-1 as second-order sections (the core's factored form), for the DOB on the
+    /// target (SimOptions::target); set by fromProject.
+    std::optional<Sos> inverseSos;
     LtiCoeffs noiseBlock;  ///< P_n / (1 + P_n C), nominal
     /// Where z^-m Phat^-1 is meant to invert the plant: a selective inverse's fit region, else
     /// [0, 0] (everywhere). The PAA's default admissible range (resolveScenario).
@@ -66,6 +72,15 @@ struct SimOptions {
     TraceSink* sink = nullptr;
     bool spectra = true;  ///< Welch spectra of y before / after (streaming)
     std::size_t spectrumSegment = 1024;
+    /// The DOB's filters as they run on a target (issue 17, section 3): z^-m Phat^-1, the delay
+    /// line and Q in this arithmetic (core/target_dob.h, TargetDob, the exported C step), Q
+    /// re-designed by the core from the PAA's frequencies at every Q update (QDesign, factored)
+    /// and re-quantized (quantizeSos), the section states kept. The PAA, the noise-reduction
+    /// block, the plant and the controller stay in double. Arithmetic::Double runs the same
+    /// second-order-section realization in double: the reference the target's round-off is
+    /// measured against (target_sim.h). Needs LoopDescription::inverseSos. Fixed point needs
+    /// ImplementationSpec::signalFullScale.
+    std::optional<ImplementationSpec> target;
 };
 
 /// Bytes of per-sample series a run may keep (recordSeries / recordOutputs); a longer run is an
@@ -110,6 +125,17 @@ struct SimResult {
     bool diverged = false;           ///< paaDivergences > 0 || loopDiverged
     int qUpdateInterval = 1;         ///< the interval Q was rebuilt at (see PaaSettings)
     Spectrum spectrumBefore, spectrumAfter;  ///< steady-state window
+    /// With SimOptions::target: what the target DOB counted.
+    struct TargetCounters {
+        int signalFraction = 0;  ///< fixed point: S of every signal
+        std::int64_t wordSaturations = 0, accumulatorSaturations = 0;
+        /// Largest |y|, |u_c|, |u|, |d_hat| and (double arithmetic) section input, output or
+        /// state seen: what a fixed-point full scale must hold.
+        double peak = 0.0;
+        std::int64_t qLoads = 0;         ///< re-quantized Q loaded into the target
+        std::int64_t qLoadFailures = 0;  ///< frequencies that gave no design (last Q kept)
+    };
+    std::optional<TargetCounters> target;
     std::vector<std::string> warnings;
 };
 
@@ -129,12 +155,8 @@ public:
 private:
     void stepOnce();
     void prerollStep();
-    /// This sample's disturbance and noise (advances the tone generators and noise streams).
-    struct Excitation {
-        double dIn, dOut, noise;
-    };
-    Excitation nextExcitation();
     void rebuildQ();
+    void loadTargetQ();
     double qStep(double x);
     double qStepFast(double x);
     void resetQState();
@@ -153,18 +175,17 @@ private:
     bool m_fast = true;
     QBuilder m_qBuilder;
 
-    std::vector<ToneGenerator> m_tones;
-    std::vector<double> m_toneHz;    // frequency of each tone at this sample
-    std::vector<char> m_toneActive;  // ... and whether it is on
-    NormalRng m_sensorRng, m_inputRng;
+    DisturbanceSource m_dist;  // tones, noise, injection (P_p shared by both loops: same d)
 
     Df2tFilter m_plantB, m_ctrlB;                     // baseline loop
     Df2tFilter m_plant, m_ctrl, m_inv, m_noiseBlock;  // DOB loop
     Df2tFilter m_prefilter;
-    Df2tFilter m_primary;  // P_p of Injection::Primary, shared by both loops (same d)
     bool m_hasPrefilter = false;
     std::vector<double> m_uHist;  // u(k-1) .. u(k-m)
     Paa m_paa;
+    std::optional<TargetDob> m_target;  // SimOptions::target
+    Sos m_targetQ;                      // the last Q loaded into it (before quantization)
+    SimResult::TargetCounters m_targetCounters;
 
     // Q filter. Structured path: modal form (adaptive_q.h), one complex state per pole pair and
     // stage plus the FIR part's input history. General path: direct form I stages sharing the

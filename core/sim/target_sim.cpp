@@ -8,7 +8,6 @@
 
 #include "core/decibel.h"
 #include "core/errors.h"
-#include "core/sim/rng.h"
 #include "core/sim/running_metrics.h"
 #include "core/target_dob.h"
 
@@ -38,46 +37,11 @@ struct LoopRun {
     }
 };
 
-/// The scenario's disturbance and noise, sample by sample (from t = 0, no preroll).
-class Excitation {
-public:
-    Excitation(const LoopDescription& d, const Scenario& s)
-        : m_s(s), m_sensor(s.seed * 2 + 1), m_input(s.seed * 2 + 2) {
-        for (const Tone& t : s.tones) {
-            m_tones.emplace_back(t, d.fs, 0);
-        }
-        if (s.injection == Injection::Primary) {
-            m_primary = Df2tFilter(primaryPathFilter(s, d.fs));
-        }
-    }
-    struct Sample {
-        double dIn, dOut, noise;
-    };
-    Sample next() {
-        double dist = 0.0;
-        for (ToneGenerator& g : m_tones) {
-            dist += g.next();
-        }
-        const double noise =
-            m_s.sensorNoiseStd > 0.0 ? m_s.sensorNoiseStd * m_sensor.normal() : 0.0;
-        const double inNoise = m_s.inputNoiseStd > 0.0 ? m_s.inputNoiseStd * m_input.normal() : 0.0;
-        switch (m_s.injection) {
-            case Injection::Input:
-                return {dist + inNoise, 0.0, noise};
-            case Injection::Output:
-                return {inNoise, dist, noise};
-            case Injection::Primary:
-                return {inNoise, m_primary.step(dist), noise};
-        }
-        return {inNoise, dist, noise};
-    }
-
-private:
-    const Scenario& m_s;
-    std::vector<ToneGenerator> m_tones;
-    NormalRng m_sensor, m_input;
-    Df2tFilter m_primary;
-};
+/// The scenario's disturbance and noise from t = 0 (no preroll), with this file's own noise
+/// streams of the seed.
+DisturbanceSource excitation(const LoopDescription& d, const Scenario& s) {
+    return DisturbanceSource(s, d.fs, 0, s.seed * 2 + 1, s.seed * 2 + 2);
+}
 
 }  // namespace
 
@@ -100,7 +64,7 @@ TargetSimResult simulateTargetDob(const LoopDescription& desc, const Sos& q, con
     if (spec.arithmetic == Arithmetic::Fixed && !spec.signalFullScale) {
         // Automatic full scale: the largest signal of the double loop (y, u_c, u, d_hat and
         // every section's input, output and state), one bit of margin.
-        Excitation ex(desc, scenario);
+        DisturbanceSource ex = excitation(desc, scenario);
         Df2tFilter plant(desc.plant), ctrl(desc.controller);
         FixedDob dob(quantizeSos(q, ref, "q"), quantizeSos(inverse, ref, "nominalInverse"), m,
                      spec.structure);
@@ -124,7 +88,7 @@ TargetSimResult simulateTargetDob(const LoopDescription& desc, const Sos& q, con
     r.signalFullScale = target.signalFullScale.value_or(1.0);
     LoopRun base(desc, make(ref)), dbl(desc, make(ref)), tgt(desc, make(target));
     r.signalFractionLength = tgt.dob.signalFraction();
-    Excitation ex(desc, scenario);
+    DisturbanceSource ex = excitation(desc, scenario);
     RunningMoments mb, md, mt, me;
     double yBaseMax = 0.0;
     for (std::int64_t k = 0; k < r.samples; ++k) {
@@ -188,6 +152,120 @@ TargetSimResult simulateTargetDob(const LoopDescription& desc, const Sos& q, con
     if (bigCycle) {
         r.warnings.push_back("target " + r.label + ": limit cycle, |d_hat| up to " +
                              fmt(r.tailPeakTarget) + " with zero input");
+    }
+    return r;
+}
+
+namespace {
+
+/// Keeps the measured y of the last sample of a run (channel 1 of the trace, trace.h).
+class LastY : public TraceSink {
+public:
+    void begin(const std::vector<std::string>& /*names*/) override {}
+    void sample(double /*t*/, const double* values) override { y = values[1]; }
+    double y = 0.0;
+};
+
+}  // namespace
+
+TargetAdaptiveResult simulateTargetAdaptive(const LoopDescription& desc, const Scenario& scenario,
+                                            const ImplementationSpec& spec,
+                                            const SimResult* modal) {
+    validate(spec);
+    TargetAdaptiveResult r;
+    r.label = arithmeticLabel(spec);
+    SimOptions opt;
+    opt.recordSeries = false;
+    opt.recordOutputs = false;
+    opt.spectra = false;
+    ImplementationSpec ref = spec;
+    ref.arithmetic = Arithmetic::Double;
+    ref.signalFullScale.reset();
+    ImplementationSpec target = spec;
+    LastY yDouble, yTarget;
+    SimOptions refOpt = opt;
+    refOpt.target = ref;
+    refOpt.sink = &yDouble;
+    if (spec.arithmetic == Arithmetic::Fixed && !spec.signalFullScale) {
+        // Automatic full scale: the double realization's largest signal, one bit of margin.
+        const SimResult dry = simulate(desc, scenario, refOpt);
+        const double peak = dry.target ? dry.target->peak : 0.0;
+        target.signalFullScale = fullScaleFor(peak);
+        r.warnings.push_back(
+            "adaptive target " + r.label + ": implementation.signalFullScale not set, " +
+            fmt(*target.signalFullScale) + " from the double loop's largest signal " + fmt(peak));
+    }
+    r.signalFullScale = target.signalFullScale.value_or(1.0);
+    SimOptions tgtOpt = opt;
+    tgtOpt.target = target;
+    tgtOpt.sink = &yTarget;
+    SimContext dbl(desc, scenario, refOpt), tgt(desc, scenario, tgtOpt);
+    const std::int64_t n = dbl.total();
+    const std::int64_t settle = std::min<std::int64_t>(
+        n, static_cast<std::int64_t>(std::llround(scenario.settleSeconds * desc.fs)));
+    RunningMoments me;
+    for (std::int64_t k = 0; k < n; ++k) {
+        dbl.advance(1);
+        tgt.advance(1);
+        if (k >= settle) {
+            const double e = yTarget.y - yDouble.y;
+            me.add(e);
+            r.residualMax = std::max(r.residualMax, std::abs(e));
+        }
+    }
+    const SimResult rd = dbl.finish(), rt = tgt.finish();
+    std::optional<SimResult> ownModal;
+    if (modal == nullptr) {
+        ownModal = simulate(desc, scenario, opt);
+        modal = &*ownModal;
+    }
+    r.samples = rt.samples;
+    r.signalFractionLength = rt.target ? rt.target->signalFraction : 0;
+    r.sigma3Baseline = rt.sigma3BeforeSteady;
+    r.sigma3Modal = modal->sigma3AfterSteady;
+    r.sigma3Double = rd.sigma3AfterSteady;
+    r.sigma3Target = rt.sigma3AfterSteady;
+    r.sigma3DoubleLast = rd.sigma3AfterLast;
+    r.sigma3TargetLast = rt.sigma3AfterLast;
+    r.residualRms = me.count() > 0 ? std::sqrt(me.energy() / static_cast<double>(me.count())) : 0.0;
+    r.degradationDb = toDb(r.sigma3Target / std::max(r.sigma3Double, 1e-300));
+    r.degradationLastDb = toDb(r.sigma3TargetLast / std::max(r.sigma3DoubleLast, 1e-300));
+    r.maxFrequencyErrorDouble = rd.maxFrequencyErrorAfterSettle;
+    r.maxFrequencyErrorTarget = rt.maxFrequencyErrorAfterSettle;
+    r.finalEstimatedHz = rt.finalEstimatedHz;
+    if (rt.target) {
+        r.wordSaturations = rt.target->wordSaturations;
+        r.accumulatorSaturations = rt.target->accumulatorSaturations;
+        r.qLoads = rt.target->qLoads;
+        r.qLoadFailures = rt.target->qLoadFailures;
+    }
+    r.saturated = r.wordSaturations + r.accumulatorSaturations > 0;
+    r.diverged = (rt.loopDiverged && !rd.loopDiverged) || rt.paaDivergences > rd.paaDivergences;
+    r.degraded =
+        r.diverged || r.degradationDb > spec.marginDb || r.degradationLastDb > spec.marginDb;
+    r.failed = r.diverged || r.degraded;
+    if (rd.loopDiverged) {
+        r.warnings.push_back("adaptive target " + r.label +
+                             ": the loop in double with these sections diverged too");
+    }
+    if (r.diverged) {
+        r.warnings.push_back("adaptive target " + r.label + ": the loop with the DOB diverged");
+    }
+    if (r.degraded && !r.diverged) {
+        r.warnings.push_back(
+            "adaptive target " + r.label + ": 3 sigma " + fmt(r.sigma3Target) + " (last " +
+            fmt(r.sigma3TargetLast) + ") against " + fmt(r.sigma3Double) + " (last " +
+            fmt(r.sigma3DoubleLast) + ") in double (" + fmt(r.degradationDb) + " / " +
+            fmt(r.degradationLastDb) + " dB, more than " + fmt(spec.marginDb) + " dB)");
+    }
+    if (r.saturated) {
+        r.warnings.push_back("adaptive target " + r.label + ": " +
+                             std::to_string(r.wordSaturations) + " word and " +
+                             std::to_string(r.accumulatorSaturations) + " accumulator saturations");
+    }
+    if (r.qLoadFailures > 0) {
+        r.warnings.push_back("adaptive target " + r.label + ": " + std::to_string(r.qLoadFailures) +
+                             " Q updates gave no design (the last Q was kept)");
     }
     return r;
 }

@@ -51,4 +51,46 @@ struct TargetSimResult {
 TargetSimResult simulateTargetDob(const LoopDescription& desc, const Sos& q, const Sos& inverse,
                                   const Scenario& scenario, const ImplementationSpec& spec);
 
+/// The adaptive DOB on the target (issue 17, section 3): the adaptive loop (SimContext) with
+/// SimOptions::target = `spec`, against the same loop with the same realization in double
+/// (second-order sections, Q re-designed from the PAA's frequencies and loaded at every Q
+/// update), sample by sample on the same disturbance and noise.
+/// - round-off floor: RMS and max of y_target - y_double over [settleSeconds, end);
+/// - degraded: the target's 3 sigma exceeds the double realization's by more than
+///   implementation.marginDb in the steady window or in the last `lastSeconds` of the run (so a
+///   loop that bursts late is caught);
+/// - diverged: the target loop blew up (the simulator switched its DOB off) or its PAA had to be
+///   reset, where the double realization's did not;
+/// - saturated: as for the fixed DOB.
+/// Fixed point without a full scale takes it from the double realization's largest signal (a
+/// warning says so). There is no zero-input tail: the limit-cycle check is the fixed DOB's
+/// (simulateTargetDob). @throws InputError.
+struct TargetAdaptiveResult {
+    std::string label;
+    std::int64_t samples = 0;
+    int signalFractionLength = 0;
+    double signalFullScale = 1.0;
+    double sigma3Baseline = 0.0;    ///< steady window, no DOB
+    double sigma3Modal = 0.0;       ///< steady window, the simulator's own double loop (modal Q)
+    double sigma3Double = 0.0;      ///< steady window, the sections in double
+    double sigma3Target = 0.0;      ///< steady window, the target
+    double sigma3DoubleLast = 0.0;  ///< the last lastSeconds, sections in double
+    double sigma3TargetLast = 0.0;  ///< ... and on the target
+    double residualRms = 0.0, residualMax = 0.0;  ///< y_target - y_double, steady window
+    double degradationDb = 0.0;                   ///< steady window
+    double degradationLastDb = 0.0;               ///< last window
+    double maxFrequencyErrorDouble = 0.0, maxFrequencyErrorTarget = 0.0;  ///< Hz, after settle
+    std::vector<double> finalEstimatedHz;                                 ///< the target's
+    std::int64_t wordSaturations = 0, accumulatorSaturations = 0;
+    std::int64_t qLoads = 0, qLoadFailures = 0;
+    bool diverged = false, saturated = false, degraded = false, failed = false;
+    std::vector<std::string> warnings;
+};
+
+/// `modal` is the simulator's own double run of the same scenario (for sigma3Modal; may be
+/// null, then it is run here).
+TargetAdaptiveResult simulateTargetAdaptive(const LoopDescription& desc, const Scenario& scenario,
+                                            const ImplementationSpec& spec,
+                                            const SimResult* modal = nullptr);
+
 }  // namespace waterbed::sim

@@ -18,7 +18,7 @@ using test::ProcessResult;
 using test::runWaterbed;
 
 /// The cluster on the 26.4 kHz plant of O Fig. 5, 4 s (105,600 samples) of two tones in the
-/// bands plus sensor noise.
+/// bands plus sensor noise. simulate() runs the fixed DOB only (--arith-fixed-only).
 QStringList cluster(const QString& command) {
     QStringList a{command, "--preset", "o-fig5-five-band", "--alpha", "0.9995", "--m", "2"};
     for (const char* hz : {"1000", "1100", "1200", "1300", "1400", "1500"}) {
@@ -28,10 +28,10 @@ QStringList cluster(const QString& command) {
 }
 
 QJsonObject simulate(const QString& arith) {
-    const ProcessResult r =
-        runWaterbed(cluster("simulate") + QStringList{"--seconds", "4", "--tone", "1000:1e-4",
-                                                      "--tone", "1300:1e-4", "--noise", "1e-7",
-                                                      "--arith", arith, "--json"});
+    const ProcessResult r = runWaterbed(
+        cluster("simulate") + QStringList{"--seconds", "4", "--tone", "1000:1e-4", "--tone",
+                                          "1300:1e-4", "--noise", "1e-7", "--arith", arith,
+                                          "--arith-fixed-only", "--json"});
     EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
     return QJsonDocument::fromJson(r.out).object();
 }
@@ -105,6 +105,53 @@ TEST(CliArith, SixteenBitsFailOnTheTargetWhereDoubleAndFloat32DoNot) {
     EXPECT_GT(q["tailPeakTarget"].toDouble(), 1e3 * q["tailPeakDouble"].toDouble());
     EXPECT_TRUE(anyWarningContains(qo, QStringLiteral("target Q16 auto: limit cycle")));
     EXPECT_TRUE(anyWarningContains(qo, QStringLiteral("target Q16 auto: steady-state 3 sigma")));
+}
+
+/// The adaptive DOB on the target (JSON `targetAdaptive`): two bands of the cluster at alpha
+/// 0.9995, tracked by a second-order adaptation from the bands as guesses; Q re-designed and
+/// re-quantized at every sample. float32 keeps the double realization's 3 sigma, 16 bits lose it.
+TEST(CliArith, TheAdaptiveDobOnTheTargetFailsInSixteenBitsOnly) {
+    const auto run = [](const char* arith, bool json) {
+        QStringList a{"simulate", "--preset",  "o-fig5-five-band",
+                      "--alpha",  "0.9995",    "--m",
+                      "2",        "--band",    "1000",
+                      "--band",   "1300",      "--seconds",
+                      "4",        "--tone",    "1000:1e-4",
+                      "--tone",   "1300:1e-4", "--noise",
+                      "1e-7",     "--arith",   arith};
+        if (json) {
+            a << "--json";
+        }
+        const ProcessResult r = runWaterbed(a);
+        EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+        return r;
+    };
+    const QJsonObject fo = QJsonDocument::fromJson(run("float32", true).out).object();
+    const QJsonObject qo = QJsonDocument::fromJson(run("q15", true).out).object();
+    const QJsonObject f = fo["targetAdaptive"].toObject(), q = qo["targetAdaptive"].toObject();
+    for (const QJsonObject* t : {&f, &q}) {
+        EXPECT_EQ(t->value("samples").toInteger(), 105600);
+        EXPECT_EQ(t->value("qLoads").toInteger(), 105600);
+        // The sections in double converge like the simulator's own (modal) loop.
+        EXPECT_NEAR(t->value("sigma3Double").toDouble(), t->value("sigma3Modal").toDouble(),
+                    0.1 * t->value("sigma3Modal").toDouble());
+        // ... and take the tones out: 3 sigma more than 50 dB below the baseline's.
+        EXPECT_LT(t->value("sigma3Double").toDouble(),
+                  3e-3 * t->value("sigma3Baseline").toDouble());
+        EXPECT_LT(t->value("maxFrequencyErrorTarget").toDouble(), 0.05);
+    }
+    EXPECT_EQ(f["arithmetic"].toString(), QStringLiteral("float32"));
+    EXPECT_GT(f["residualRms"].toDouble(), 0.0);
+    EXPECT_LT(f["degradationDb"].toDouble(), 1.0);
+    EXPECT_LT(f["degradationLastDb"].toDouble(), 1.0);
+    EXPECT_FALSE(f["failed"].toBool());
+    EXPECT_TRUE(q["failed"].toBool());
+    EXPECT_TRUE(q["degraded"].toBool());
+    EXPECT_GT(q["degradationLastDb"].toDouble(), 40.0);  // to the end of the run
+    EXPECT_TRUE(anyWarningContains(qo, QStringLiteral("adaptive target Q16 auto: 3 sigma")));
+    const QString text = QString::fromUtf8(run("q15", false).out);
+    EXPECT_TRUE(text.contains(QStringLiteral("Adaptive DOB on the target (Q16 auto filters")));
+    EXPECT_TRUE(text.contains(QStringLiteral("verdict: FAILED, degraded")));
 }
 
 TEST(CliArith, BadArithIsRefusedByName) {

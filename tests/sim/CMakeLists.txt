@@ -11,6 +11,7 @@ add_executable(sim_tests
   long_run_test.cpp
   benchmark_test.cpp
   primary_injection_test.cpp
+  target_adaptive_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE waterbed_sim GTest::gtest GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim)
