@@ -82,6 +82,7 @@ QJsonObject certificateJson(const TuneCertificate& c) {
     return {{"applies", c.applies},
             {"proven", c.proven},
             {"attenuationArea", io::finiteJson(c.attenuationArea, f + "attenuationArea")},
+            {"zeroDelayCredit", io::finiteJson(c.zeroDelayCredit, f + "zeroDelayCredit")},
             {"remainingRad", io::finiteJson(c.remainingRad, f + "remainingRad")},
             {"remainingHz", io::finiteJson(c.remainingHz, f + "remainingHz")},
             {"capArea", io::finiteJson(c.capArea, f + "capArea")},
@@ -136,14 +137,18 @@ QString tuneText(const TuneResult& t, const WaterbedMetrics& m) {
     }
     const TuneCertificate& c = t.certificate;
     if (c.applies) {
-        out += QStringLiteral(
-                   "Bode integral (Y Corollary 4): the bands need %1 Np rad of attenuation; "
-                   "the remaining %2 Hz must then peak at >= %3 dB%4\n")
-                   .arg(fmt(c.attenuationArea), fmt(c.remainingHz), fmt(c.minPeakDb),
-                        c.proven ? QStringLiteral(" (the cap allows at most %1 Np rad: "
-                                                  "proven infeasible)")
-                                       .arg(fmt(c.capArea))
-                                 : QString());
+        out +=
+            QStringLiteral(
+                "Bode integral (Y Corollary 4): the bands need %1 Np rad of attenuation%5; "
+                "the remaining %2 Hz must then peak at >= %3 dB%4\n")
+                .arg(fmt(c.attenuationArea), fmt(c.remainingHz), fmt(c.minPeakDb),
+                     c.proven ? QStringLiteral(" (the cap allows at most %1 Np rad: "
+                                               "proven infeasible)")
+                                    .arg(fmt(c.capArea))
+                              : QString(),
+                     c.zeroDelayCredit > 0 ? QStringLiteral(", of which m = 0 with k < 1 waives %1")
+                                                 .arg(fmt(c.zeroDelayCredit))
+                                           : QString());
     }
     return out;
 }

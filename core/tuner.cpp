@@ -294,10 +294,12 @@ std::vector<Interval> attenuationIntervals(const Requirements& req, double fs) {
 TuneCertificate bodeCertificate(const Requirements& req, const DesignSpec& spec) {
     TuneCertificate cert;
     const std::vector<Interval> iv = attenuationIntervals(req, spec.fs);
-    if (spec.m < 1 || iv.empty()) {
+    if (iv.empty()) {
         return cert;
     }
     cert.applies = true;
+    // m = 0: F(0) = 1 - g (1 - k)(1 - eta) >= k whatever the tuner chooses (docs/equations.md).
+    cert.zeroDelayCredit = spec.m == 0 ? kPi * std::log(1.0 / spec.k0) : 0.0;
     std::vector<double> brk{0.0, kPi};
     for (const Interval& i : iv) {
         brk.push_back(i.lo);
@@ -324,14 +326,16 @@ TuneCertificate bodeCertificate(const Requirements& req, const DesignSpec& spec)
         }
     }
     cert.remainingHz = toHz(cert.remainingRad, spec.fs);
-    if (cert.remainingRad <= 0) {  // attenuation demanded everywhere: the integral would be < 0
-        cert.proven = true;
+    const double need = cert.attenuationArea - cert.zeroDelayCredit;  // the area R must carry
+    if (cert.remainingRad <= 0) {
+        // Attenuation demanded everywhere: the integral would be <= -D, below its floor -C.
+        cert.proven = need > 0;
         return cert;
     }
-    cert.minPeakDb = kNeperToDb * cert.attenuationArea / cert.remainingRad;
+    cert.minPeakDb = kNeperToDb * need / cert.remainingRad;
     if (req.maxAmplificationDb) {
         cert.capArea = *req.maxAmplificationDb / kNeperToDb * cert.remainingRad;
-        cert.proven = cert.capCoversRemainder && cert.capArea < cert.attenuationArea;
+        cert.proven = cert.capCoversRemainder && cert.capArea < need;
     }
     return cert;
 }

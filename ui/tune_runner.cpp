@@ -87,6 +87,10 @@ QString tuneResultText(const TuneResult& t, const double fs) {
                   "remaining %2 Hz must then peak at >= %3 dB")
                    .arg(readableNumber(c.attenuationArea, 4), readableNumber(c.remainingHz, 5),
                         readableNumber(c.minPeakDb, 3));
+        if (c.zeroDelayCredit > 0) {
+            out += tr(" (m = 0 with k < 1 waives %1 Np rad)")
+                       .arg(readableNumber(c.zeroDelayCredit, 4));
+        }
         if (c.proven) {
             out += tr(" (the cap allows at most %1 Np rad: proven infeasible)")
                        .arg(readableNumber(c.capArea, 4));

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/decibel.h"
 #include "core/errors.h"
@@ -199,11 +200,113 @@ TEST(Tuner, CertificateEitherSideOfTheBound) {
     EXPECT_FALSE(bodeCertificate(req, b.loop.q.spec()).capCoversRemainder);
 }
 
-TEST(Tuner, CertificateNeedsMAtLeastOne) {
+TEST(Tuner, CertificateAtMZeroWaivesWhatKAllows) {
     DesignSpec s;
-    s.m = 0;
+    s.m = 1;
     s.bandsHz = {100};
-    EXPECT_FALSE(bodeCertificate(bandSpec(100, 30, 10), s).applies);
+    const TuneCertificate c1 = bodeCertificate(bandSpec(100, 30, 10), s);
+    s.m = 0;
+    const TuneCertificate c0 = bodeCertificate(bandSpec(100, 30, 10), s);  // k = 1: F(0) = 1
+    ASSERT_TRUE(c0.applies);
+    EXPECT_EQ(c0.zeroDelayCredit, 0.0);
+    EXPECT_EQ(c0.minPeakDb, c1.minPeakDb);
+    s.k0 = 0.5;
+    const TuneCertificate ck = bodeCertificate(bandSpec(100, 30, 10), s);
+    EXPECT_NEAR(ck.zeroDelayCredit, M_PI * std::log(2.0), 1e-15);
+    EXPECT_NEAR(
+        ck.minPeakDb,
+        (20 / std::log(10.0)) * (ck.attenuationArea - M_PI * std::log(2.0)) / ck.remainingRad,
+        1e-12);
+    // Attenuation everywhere is possible with m = 0 and k < 1 (the integral may be negative),
+    // up to its floor pi ln k.
+    Requirements all = bandSpec(625, 1.0, 1250);
+    EXPECT_EQ(bodeCertificate(all, s).remainingRad, 0.0);
+    EXPECT_FALSE(bodeCertificate(all, s).proven);  // 1 dB everywhere: pi 0.115 < pi ln 2
+    all.bands[0].attenuationDb = 7.0;              // 7 dB = 0.806 Np > ln 2 = 0.693 Np
+    EXPECT_TRUE(bodeCertificate(all, s).proven);
+    s.m = 1;
+    all.bands[0].attenuationDb = 1.0;
+    EXPECT_TRUE(bodeCertificate(all, s).proven);
+}
+
+/// The m = 0 floor F(0) >= k the certificate rests on: F(0) = 1 - g (1 - k)(1 - eta) for every
+/// alpha, beta, g, eta, k and fixed zeros (evaluated by the core's structural 1 - x^m Q(x) at
+/// x = 0), and the certificate a lower bound on each design's own peak.
+TEST(Tuner, CertificateAtMZeroIsALowerBoundOnEveryDesign) {
+    const BuiltProject b = buildProject(preset("wafer-stage"));
+    int checked = 0;
+    for (const double k : {1.0, 0.5, 0.2}) {
+        for (const double alpha : {0.6, 0.9, 0.98, 0.995}) {
+            for (const double g : {0.3, 0.8, 1.0}) {
+                for (const double eta : {-1.0, 0.3, 0.9}) {
+                    for (const bool zeros : {false, true}) {
+                        DesignSpec s;
+                        s.fs = 2500;
+                        s.m = 0;
+                        s.k0 = k;
+                        s.bandsHz = {100, 400};
+                        s.alpha = alpha;
+                        s.beta = alpha + 0.5 * (1 - alpha);
+                        s.g = g;
+                        if (eta > 0) {
+                            s.eta = eta;
+                        }
+                        if (zeros) {
+                            s.fixedZeros = {FixedZero{}};  // a zero at DC (Y Fig. 2)
+                        }
+                        const QDesign q = QDesign::design(s);
+                        const cplx f0 = q.oneMinusZmQX(0.0);
+                        const double expect = 1 - g * (1 - k) * (1 - std::max(eta, 0.0));
+                        EXPECT_NEAR(f0.real(), expect, 1e-12) << k << " " << alpha << " " << g;
+                        EXPECT_NEAR(f0.imag(), 0.0, 1e-12);
+                        EXPECT_GE(f0.real(), k - 1e-12);
+                        LoopModel l = b.loop;
+                        l.q = q;
+                        const double worst =
+                            evaluateRequirements(l, bandSpec(100.0, 1.0, 20.0)).results[0].value;
+                        if (worst >= 0) {
+                            continue;
+                        }
+                        const TuneCertificate c = bodeCertificate(bandSpec(100.0, -worst, 20.0), s);
+                        ASSERT_TRUE(c.applies);
+                        EXPECT_LE(c.minPeakDb, toDb(designMetrics(q).peakAmplification.value))
+                            << k << " " << alpha << " " << g << " " << eta;
+                        ++checked;
+                    }
+                }
+            }
+        }
+    }
+    EXPECT_GT(checked, 100);
+}
+
+/// m = 0 with k = 0.5: the bound with its credit pi ln 2, either side. Below it the tuner, free
+/// in alpha, beta, g and eta, finds no design (multi-Q needs m >= 1); above it nothing is proven.
+TEST(Tuner, CertificateAtMZeroEitherSideOfTheBound) {
+    const BuiltProject b = buildProject(preset("wafer-stage"));
+    DesignSpec s = b.loop.q.spec();
+    s.m = 0;
+    s.k0 = 0.5;
+    LoopModel l = b.loop;
+    l.q = QDesign::design(s);
+    Requirements req = bandSpec(300.0, 40.0, 400.0);
+    const TuneCertificate c0 = bodeCertificate(req, s);
+    const double wRad = toRad(400.0, 2500.0);
+    EXPECT_NEAR(c0.minPeakDb,
+                (20 / std::log(10.0)) *
+                    (40.0 / (20 / std::log(10.0)) * wRad - M_PI * std::log(2.0)) / (M_PI - wRad),
+                1e-9);
+    req.maxAmplificationDb = c0.minPeakDb - 1e-3;
+    const TuneResult below = tune(l, req, {true, true, true, false});
+    EXPECT_FALSE(below.feasible);
+    EXPECT_TRUE(below.certificate.proven);
+    EXPECT_LT(below.report.worstMarginDb, 0);
+    req.maxAmplificationDb = c0.minPeakDb + 1e-3;
+    EXPECT_FALSE(bodeCertificate(req, s).proven);
+    std::printf(
+        "m = 0, k = 0.5: bound %.6g dB (m >= 1: %.6g dB), closest design's worst margin "
+        "%.4g dB\n",
+        c0.minPeakDb, 40.0 * wRad / (M_PI - wRad), below.report.worstMarginDb);
 }
 
 TEST(Tuner, InvalidRequirementsAreRefused) {
