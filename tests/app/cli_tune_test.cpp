@@ -9,6 +9,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
+#include <cmath>
 
 #include "core/decibel.h"
 #include "core/presets.h"
@@ -71,6 +72,28 @@ TEST(CliTune, InfeasibleIsAnAnswerWithACertificate) {
     EXPECT_TRUE(c["proven"].toBool());
     EXPECT_GT(c["minPeakDb"].toDouble(), 10.0);
     EXPECT_LT(o["worstMarginDb"].toDouble(), 0.0);
+}
+
+/// m = 0 (a biproper plant) with k = 0.5: the certificate holds with its credit pi ln 2 and
+/// proves a cap just below the lowered bound infeasible.
+TEST(CliTune, CertificateAtMZeroCountsK) {
+    QTemporaryDir dir;
+    const QString f = dir.filePath(QStringLiteral("m0.json"));
+    run({"design", "--preset", "wafer-stage", "--plant", "tf([1 0.2],[1 -0.5],1/2500)", "--m", "0",
+         "-k", "0.5", "--save-project", f});
+    const QJsonObject o =
+        run({"tune", "--project", f, "--require-attenuation", "300:40:400", "--max-amplification",
+             "9.9", "--free", "alpha,beta,g,eta", "--json"});
+    EXPECT_FALSE(o["feasible"].toBool());
+    const QJsonObject c = o["certificate"].toObject();
+    EXPECT_TRUE(c["applies"].toBool());
+    EXPECT_TRUE(c["proven"].toBool());
+    EXPECT_NEAR(c["zeroDelayCredit"].toDouble(), M_PI * std::log(2.0), 1e-12);
+    EXPECT_NEAR(c["minPeakDb"].toDouble(),
+                toDb(std::exp(c["attenuationArea"].toDouble() - c["zeroDelayCredit"].toDouble())) /
+                    c["remainingRad"].toDouble(),
+                1e-9);
+    EXPECT_LT(c["minPeakDb"].toDouble(), 10.0);  // 18.8 dB for m >= 1
 }
 
 TEST(CliTune, MalformedRequirementsExitTwoNamingThem) {
