@@ -284,6 +284,7 @@ void applyDesignOptions(const CommandLine& cl, DesignSpec& spec, std::vector<std
 }
 
 void CommandLine::addArithOption() {
+    arithOption = true;
     m_parser.addOption({"arith",
                         "Target arithmetic of the DOB's filters: double, float32, q15, q23, q31 "
                         "(16/24/32-bit fixed point, fraction length per section) or qM.N "

@@ -52,6 +52,7 @@ public:
     /// Set by addLoopOptions (app/loop_options.h): runDesign then applies them.
     bool loopOptions = false;
     bool frfOption = false;
+    bool arithOption = false;  ///< addArithOption() was called
     QString value(const QString& name) const { return m_parser.value(name); }
 
 private:

@@ -105,7 +105,9 @@ void addLoopOptions(CommandLine& cl, bool frf) {
                   "METHOD"});
     cl.addOption({"prewarp", "Tustin prewarp frequency in Hz, (0, fs/2).", "HZ"});
     cl.addOption({"save-project",
-                  "Save the project (with the loop and design options applied) to FILE.", "FILE"});
+                  "Save the project (with the loop and design options, and --arith where the "
+                  "command has it, applied) to FILE.",
+                  "FILE"});
     if (frf) {
         cl.addOption({"frf",
                       "Measured plant frequency response, CSV: hz, mag_db, phase_deg or hz, re, "
@@ -209,6 +211,9 @@ void saveProjectIfAsked(const CommandLine& cl, const DesignRun& run) {
     io::ProjectDocument d;
     d.project = *run.project;
     d.scenario = run.scenario;
+    if (cl.arithOption && cl.isSet(QStringLiteral("arith"))) {
+        d.project.implementation = implementationOf(cl, run);  // --arith is a project choice too
+    }
     withOption("--save-project",
                [&] { io::saveProjectDocument(d, cl.value(QStringLiteral("save-project"))); });
 }

@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QTemporaryDir>
 
 #include "test_util.h"
 
@@ -152,6 +154,32 @@ TEST(CliArith, TheAdaptiveDobOnTheTargetFailsInSixteenBitsOnly) {
     const QString text = QString::fromUtf8(run("q15", false).out);
     EXPECT_TRUE(text.contains(QStringLiteral("Adaptive DOB on the target (Q16 auto filters")));
     EXPECT_TRUE(text.contains(QStringLiteral("verdict: FAILED, degraded")));
+}
+
+/// `design --arith q31 --save-project F` keeps the target arithmetic in F's implementation
+/// section, so the saved project designs for that target without --arith.
+TEST(CliArith, SaveProjectKeepsTheArithmetic) {
+    QTemporaryDir dir;
+    const QString f = dir.filePath(QStringLiteral("q31.json"));
+    const ProcessResult saved = runWaterbed(
+        {"design", "--preset", "wafer-stage", "--arith", "q31", "--save-project", f, "--json"});
+    ASSERT_EQ(saved.exitCode, 0) << saved.err.toStdString();
+    QFile file(f);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QJsonObject impl =
+        QJsonDocument::fromJson(file.readAll()).object()["implementation"].toObject();
+    EXPECT_EQ(impl["arithmetic"].toString(), QStringLiteral("fixed"));
+    EXPECT_EQ(impl["wordLength"].toInt(), 32);
+    const ProcessResult again = runWaterbed({"design", "--project", f, "--json"});
+    ASSERT_EQ(again.exitCode, 0) << again.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(again.out).object();
+    EXPECT_EQ(o["implementation"].toObject()["label"].toString(), QStringLiteral("Q32 auto"));
+    // Without --arith the saved project has none (double).
+    const QString g = dir.filePath(QStringLiteral("plain.json"));
+    ASSERT_EQ(runWaterbed({"design", "--preset", "wafer-stage", "--save-project", g}).exitCode, 0);
+    QFile plain(g);
+    ASSERT_TRUE(plain.open(QIODevice::ReadOnly));
+    EXPECT_FALSE(QJsonDocument::fromJson(plain.readAll()).object().contains("implementation"));
 }
 
 TEST(CliArith, BadArithIsRefusedByName) {
