@@ -33,6 +33,32 @@ void designAndResponses(benchmark::State& state) {
     state.counters["gridPoints"] = static_cast<double>(points);
 }
 
+// The parts of designAndResponses: the project build (design with every part, plant, controller,
+// nominal inverse), the grid, and the six responses on it.
+void buildOnly(benchmark::State& state) {
+    const waterbed::Project p = projectWithBands(static_cast<int>(state.range(0)));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(waterbed::buildProject(p));
+}
+
+void gridOnly(benchmark::State& state) {
+    const waterbed::BuiltProject b =
+        waterbed::buildProject(projectWithBands(static_cast<int>(state.range(0))));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(waterbed::frequencyGrid(b.loop));
+}
+
+void responsesOnly(benchmark::State& state) {
+    const waterbed::BuiltProject b =
+        waterbed::buildProject(projectWithBands(static_cast<int>(state.range(0))));
+    const auto hz = waterbed::frequencyGrid(b.loop);
+    waterbed::Responses r;
+    for (auto _ : state) {
+        waterbed::computeResponses(b.loop, hz, r);
+        benchmark::DoNotOptimize(r.sDb.data());
+    }
+}
+
 void designOnly(benchmark::State& state) {
     const waterbed::Project p = projectWithBands(static_cast<int>(state.range(0)));
     for (auto _ : state)
@@ -65,6 +91,9 @@ void designMetrics(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(designAndResponses)->Arg(1)->Arg(5)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(buildOnly)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(gridOnly)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(responsesOnly)->Arg(10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(designOnly)->Arg(1)->Arg(5)->Arg(10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(diophantineOnly)->Arg(1)->Arg(5)->Arg(10)->Arg(24)->Unit(benchmark::kMicrosecond);
 BENCHMARK(designMetrics)->Arg(1)->Arg(5)->Arg(10)->Unit(benchmark::kMicrosecond);

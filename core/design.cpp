@@ -145,6 +145,9 @@ void validateBands(const DesignSpec& s) {
 
 /// Fixed zeros (Y eq. 15): in range, of bounded total order, distinct and coprime with A_beta.
 void validateFixedZeros(const DesignSpec& s) {
+    if (s.fixedZeros.empty()) {
+        return;  // nothing to check (and no A_beta to build for it on every design)
+    }
     const double nyq = s.fs / 2;
     int nB0 = 0;
     for (std::size_t i = 0; i < s.fixedZeros.size(); ++i) {
@@ -537,7 +540,11 @@ QDesign QDesign::design(const DesignSpec& spec, DesignParts parts) {
     for (int i = 0; i < q.p; ++i) {
         qPoles.insert(qPoles.end(), d.m_aAlpha.factors.begin(), d.m_aAlpha.factors.end());
     }
-    d.m_qSos = Sos::fromFactors(q.zeros, qPoles, q.gain);
+    // The factor lists move into the pairing where they are not needed afterwards: a copy of a
+    // list is an allocation per factor (some 30 of a 10-band design's allocations). qPoles is
+    // paired again for 1 - z^-m Q below.
+    d.m_qSos = Sos::fromFactors(std::move(q.zeros), qPoles, q.gain);
+    d.m_qPolePower = q.p;
     for (int i = 0; i < q.delay; ++i) {
         d.m_qSos.sections().push_back(Biquad{0.0, 1.0, 0.0, 1.0, 0.0, 0.0});
     }
@@ -548,14 +555,15 @@ QDesign QDesign::design(const DesignSpec& spec, DesignParts parts) {
         const OneMinusZeros om = oneMinusZeros(d, q.p);
         auto omFactors = Sos::rootFactors(om.computed);
         omFactors.insert(omFactors.end(), om.exact.begin(), om.exact.end());
-        d.m_omSos = Sos::fromFactors(omFactors, qPoles, d.oneMinusZmQX(0.0).real());
+        d.m_omSos =
+            Sos::fromFactors(std::move(omFactors), std::move(qPoles), d.oneMinusZmQX(0.0).real());
     }
     d.m_warnings = designWarnings(d);
     return d;
 }
 
 template <class BandValue>
-cplx QDesign::evalOneMinus(const BandValue& bandValue, cplx x) const {
+cplx QDesign::evalOneMinus(const BandValue& bandValue, cplx x, cplx* aAlpha) const {
     const int m = m_spec.m;
     const std::size_t n = m_w.size();
     // A_beta / A_alpha as the ratio of the two products (one division instead of one per band;
@@ -565,6 +573,9 @@ cplx QDesign::evalOneMinus(const BandValue& bandValue, cplx x) const {
     for (std::size_t i = 0; i < n; ++i) {
         pb *= bandValue(m_spec.beta, i);
         pa *= bandValue(m_spec.alpha, i);
+    }
+    if (aAlpha) {
+        *aAlpha = pa;
     }
     const cplx rho = divFast(pb, pa);
     // Y eq. (12): 1 - z^-m Q0 = K A_beta / A_alpha; O eq. (14) for multi-Q.
@@ -638,6 +649,31 @@ cplx QDesign::oneMinusZmQ(const UnitCircleAngles& a) const {
         a.x);
 }
 
+void QDesign::qAndOneMinusZmQ(const UnitCircleAngles& a, cplx& q, cplx& om) const {
+    cplx pa;
+    om = evalOneMinus(
+        [&a](double r, std::size_t i) {
+            const cplx f1{(1.0 - r) + 2.0 * r * a.sh1[i] * a.sh1[i], -r * a.s1[i]};
+            const cplx f2{(1.0 - r) + 2.0 * r * a.sh2[i] * a.sh2[i], -r * a.s2[i]};
+            return f1 * f2;
+        },
+        a.x, &pa);
+    // x^2 once: each numerator b0 + b1 x + b2 x^2 then costs four real products.
+    const double xr = a.x.real(), xi = a.x.imag();
+    const double x2r = xr * xr - xi * xi, x2i = 2.0 * xr * xi;
+    cplx num = m_qSos.gain();
+    for (const Biquad& s : m_qSos.sections()) {
+        num *= cplx(s.b0 + s.b1 * xr + s.b2 * x2r, s.b1 * xi + s.b2 * x2i);
+    }
+    const cplx den = m_qPolePower == 1 ? pa : powi(pa, m_qPolePower);
+    const double nn = std::norm(num), nd = std::norm(den);
+    if (nd > 1e-280 && nd < 1e280 && (nn == 0.0 || (nn > 1e-280 && nn < 1e280))) {
+        q = divFast(num, den);
+    } else {
+        q = m_qSos.evalX(a.x);  // section by section where a product leaves the safe range
+    }
+}
+
 cplx QDesign::aAlphaW(const UnitCircleAngles& a) const {
     const double r = m_spec.alpha;
     cplx p = 1.0;
@@ -651,7 +687,7 @@ cplx QDesign::aAlphaW(const UnitCircleAngles& a) const {
 
 double QDesign::oneMinusZmQAbs(double w) const {
     if (m_spec.method != Method::Direct || m_spec.g != 1.0 || m_spec.eta) {
-        return std::abs(oneMinusZmQ(w));
+        return absFast(oneMinusZmQ(w));
     }
     // Y eq. (12): |1 - z^-m Q| = |K| |A_beta| / |A_alpha|, each band factor of A_r on the unit
     // circle as |1 - r e^{jt}|^2 = (1 - r)^2 + 4 r sin^2(t/2) at t = w_i - w and -(w_i + w):

@@ -106,6 +106,11 @@ public:
     cplx oneMinusZmQ(const UnitCircleAngles& a) const;
     /// A_alpha(e^{jw}) from the band factors at the frequency of `a` (accurate at the notch).
     cplx aAlphaW(const UnitCircleAngles& a) const;
+    /// Q and 1 - z^-m Q at the frequency of `a` together, for the response grids: Q's
+    /// denominator A_alpha^p is the band product oneMinusZmQ forms anyway (every pole of Q is a
+    /// band pole), its numerator the product of the sections' numerators; the same values as
+    /// qSos().evalX(a.x) and oneMinusZmQ(a) to rounding.
+    void qAndOneMinusZmQ(const UnitCircleAngles& a, cplx& q, cplx& om) const;
 
     /// Q as second-order sections: poles from A_alpha (exact), zeros from the numerator.
     const Sos& qSos() const { return m_qSos; }
@@ -142,8 +147,9 @@ public:
 
 private:
     /// 1 - z^-m Q given a band-factor evaluator bandValue(r, i) = 1 - 2 r cos(w_i) x + r^2 x^2.
+    /// `aAlpha`: if not null, receives the product of the band factors at r = alpha.
     template <class BandValue>
-    cplx evalOneMinus(const BandValue& bandValue, cplx x) const;
+    cplx evalOneMinus(const BandValue& bandValue, cplx x, cplx* aAlpha = nullptr) const;
     DesignSpec m_spec;
     std::vector<double> m_w;
     std::vector<double> m_sinHalf, m_cosHalf;  // sin(w_i/2), cos(w_i/2): unit-circle evaluation
@@ -151,6 +157,7 @@ private:
     FactoredPoly m_aAlpha, m_aBeta, m_b0;
     Polynomial m_k, m_bqPrime, m_qNum;
     Sos m_qSos, m_omSos;
+    int m_qPolePower = 1;  ///< Q's denominator is A_alpha^m_qPolePower (QStage::p)
     double m_residual = 0.0;
     std::vector<std::string> m_warnings;
 };

@@ -149,22 +149,54 @@ struct DdBands {
 
 DdBands ddBands(const std::vector<double>& cosW, double alpha, double beta) {
     DdBands b;
+    const std::size_t full = 2 * cosW.size() + 1;
+    b.aAlpha.reserve(full);
+    b.aBeta.reserve(full);
+    b.dTilde.reserve(full);
     const Dd apb = twoSum(alpha, beta);
     const Dd a2 = twoProd(alpha, alpha), b2 = twoProd(beta, beta);
     for (double c : cosW) {
         const Dd ac = twoProd(alpha, c), bc = twoProd(beta, c);
-        const DdPoly fa{Dd{1.0, 0.0}, Dd{-2.0 * ac.hi, -2.0 * ac.lo}, a2};
-        const DdPoly fb{Dd{1.0, 0.0}, Dd{-2.0 * bc.hi, -2.0 * bc.lo}, b2};
-        const DdPoly d{Dd{}, Dd{-2.0 * c, 0.0}, apb};
-        DdPoly next = ddMul(fa, b.dTilde);
-        const DdPoly dv = ddMul(d, b.aBeta);
-        next.resize(std::max(next.size(), dv.size()));
-        for (std::size_t i = 0; i < dv.size(); ++i) {
-            next[i] = next[i] + dv[i];
+        const Dd fa1{-2.0 * ac.hi, -2.0 * ac.lo}, fb1{-2.0 * bc.hi, -2.0 * bc.lo};
+        const Dd d1{-2.0 * c, 0.0};
+        // All three polynomials have s coefficients here; each grows by two. In place, from the
+        // top coefficient down, so every old coefficient is read before it is overwritten (the
+        // three products per band used to allocate, a fifth of a 10-band design). The sums run
+        // in the order of the former full products, so every coefficient is the same.
+        const std::size_t s = b.aBeta.size();
+        for (DdPoly* p : {&b.aAlpha, &b.aBeta, &b.dTilde}) {
+            p->resize(s + 2);
         }
-        b.dTilde = std::move(next);
-        b.aAlpha = ddMul(fa, b.aAlpha);
-        b.aBeta = ddMul(fb, b.aBeta);
+        for (std::size_t k = s + 2; k-- > 0;) {
+            const bool has1 = k >= 1 && k - 1 < s, has2 = k >= 2;
+            // D_k = f_alpha,k D_(k-1) + d_k A_beta,(k-1), with the old A_beta.
+            Dd d = b.dTilde[k];
+            if (has1) {
+                d = d + fa1 * b.dTilde[k - 1];
+            }
+            if (has2) {
+                d = d + a2 * b.dTilde[k - 2];
+            }
+            Dd dv{};
+            if (has1) {
+                dv = dv + d1 * b.aBeta[k - 1];
+            }
+            if (has2) {
+                dv = dv + apb * b.aBeta[k - 2];
+            }
+            b.dTilde[k] = d + dv;
+            Dd va = b.aAlpha[k], vb = b.aBeta[k];
+            if (has1) {
+                va = va + fa1 * b.aAlpha[k - 1];
+                vb = vb + fb1 * b.aBeta[k - 1];
+            }
+            if (has2) {
+                va = va + a2 * b.aAlpha[k - 2];
+                vb = vb + b2 * b.aBeta[k - 2];
+            }
+            b.aAlpha[k] = va;
+            b.aBeta[k] = vb;
+        }
     }
     return b;
 }

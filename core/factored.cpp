@@ -68,6 +68,7 @@ int FactoredPoly::degree() const {
 
 FactoredPoly FactoredPoly::bandPoly(const std::vector<double>& w, double r) {
     FactoredPoly p;
+    p.factors.reserve(w.size());
     for (double wi : w) {
         p.factors.push_back(Polynomial{1.0, -2.0 * r * std::cos(wi), r * r});
     }

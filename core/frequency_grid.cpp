@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace waterbed {
@@ -91,7 +92,19 @@ Peak peakOnGrid(const std::vector<double>& w, const std::function<double(double)
             best = i;
         }
     }
-    const double a = w[best == 0 ? 0 : best - 1], b = w[std::min(best + 1, w.size() - 1)];
+    if (bv < 0) {
+        // No finite value anywhere on the grid: there is no peak to report, and a number here
+        // (the -1 it used to be) would pass for one.
+        return {std::numeric_limits<double>::quiet_NaN(), toHz(w[0], fs)};
+    }
+    if (best == 0 || best + 1 == w.size()) {
+        // The largest value at an end of the grid: a maximum of f over [w_0, w_n]; the golden
+        // section between the end and its neighbour would only walk back to the end (about 50
+        // evaluations, and the band requirements of the tuner, whose |1 - z^-m Q| is largest at
+        // a band's edges, were a third of a tune on them).
+        return {bv, toHz(w[best], fs)};
+    }
+    const double a = w[best - 1], b = w[best + 1];
     auto [x, v] = refineMax(f, a, b);
     if (!(v >= bv)) {
         x = w[best];

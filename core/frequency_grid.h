@@ -36,6 +36,10 @@ struct Peak {
 
 /// The largest finite f(w) on the grid `w` (rad/sample), refined by golden-section search
 /// between the grid neighbours of the best point (kept only if it improves on the grid value).
+/// A best point at either end of the grid is returned as it is: the maximum over the grid's
+/// range is then at that end unless f has a local maximum inside the first (last) grid interval,
+/// which the grid does not resolve anywhere else either. With no finite value on the grid the
+/// value is NaN (the callers' finiteness checks then name the figure).
 /// @pre w is sorted and not empty.
 Peak peakOnGrid(const std::vector<double>& w, const std::function<double(double)>& f, double fs);
 

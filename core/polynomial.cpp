@@ -107,9 +107,33 @@ std::vector<cplx> complexPolyRootsX(const std::vector<cplx>& c) {
     return r;
 }
 
+namespace {
+
+/// The z-roots of a + b z^-1 + c z^-2 (a, c != 0), i.e. of a z^2 + b z + c, in closed form:
+/// exact conjugates for real coefficients.
+std::vector<cplx> quadraticZRoots(double a, double b, double c) {
+    const double disc = b * b - 4 * a * c;
+    if (disc < 0) {
+        const cplx r(-b / (2 * a), std::sqrt(-disc) / (2 * std::abs(a)));
+        return {r, std::conj(r)};
+    }
+    const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+    if (q == 0.0) {
+        return {0.0, 0.0};
+    }
+    return {q / a, c / q};
+}
+
+}  // namespace
+
 std::vector<cplx> Polynomial::zRoots() const {
     // p(z^-1) = sum p_k z^-k = z^-d sum p_k z^(d-k): the z-roots are the roots of the polynomial
     // whose descending coefficients are p_0..p_d, i.e. ascending coefficients p_d..p_0 in z.
+    if (m_c.size() == 3 && m_c[0] != 0.0 && m_c[2] != 0.0) {
+        // The second-order factors of every design, without the copies below (a design asks
+        // for the roots of each of its sections' factors).
+        return quadraticZRoots(m_c[0], m_c[1], m_c[2]);
+    }
     Polynomial p = *this;
     p.trim();
     std::size_t lead = 0;
@@ -123,18 +147,8 @@ std::vector<cplx> Polynomial::zRoots() const {
     if (asc.size() < 2) {
         return {};
     }
-    if (asc.size() == 3) {  // quadratic in closed form: exact conjugates for real coefficients
-        const double a = asc[2].real(), b = asc[1].real(), c = asc[0].real();
-        const double disc = b * b - 4 * a * c;
-        if (disc < 0) {
-            const cplx r(-b / (2 * a), std::sqrt(-disc) / (2 * std::abs(a)));
-            return {r, std::conj(r)};
-        }
-        const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
-        if (q == 0.0) {
-            return {0.0, 0.0};
-        }
-        return {q / a, c / q};
+    if (asc.size() == 3) {
+        return quadraticZRoots(asc[2].real(), asc[1].real(), asc[0].real());
     }
     auto r = complexPolyRootsX(asc);
     // Clean up conjugate symmetry: snap nearly-real roots of a real polynomial to the axis.

@@ -5,6 +5,7 @@
 /// Coefficient convention, used everywhere in Waterbed: ascending powers of z^-1,
 /// `p[0] + p[1] z^-1 + p[2] z^-2 + ...`.
 
+#include <cmath>
 #include <complex>
 #include <vector>
 
@@ -18,6 +19,14 @@ inline cplx divFast(cplx a, cplx b) {
     const double d = b.real() * b.real() + b.imag() * b.imag();
     return {(a.real() * b.real() + a.imag() * b.imag()) / d,
             (a.imag() * b.real() - a.real() * b.imag()) / d};
+}
+
+/// |v| as sqrt(norm v) where norm v is a normal double, std::abs (hypot, which scales against
+/// overflow and underflow) elsewhere: in the tuner's peak and band searches hypot was an eighth
+/// of the time. Within the normal range the two differ by at most an ulp or two.
+inline double absFast(cplx v) {
+    const double n = v.real() * v.real() + v.imag() * v.imag();
+    return n > 1e-300 && n < 1e300 ? std::sqrt(n) : std::abs(v);
 }
 
 /// A real polynomial in z^-1 with ascending coefficients.

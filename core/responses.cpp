@@ -29,13 +29,12 @@ void responsesImpl(const LoopModel& loop, const std::vector<double>& hz, const c
     // sines, QDesign::unitCircleAngles) serves Q, 1 - z^-m Q, the plant, the controller and the
     // nominal inverse: one sincos per point instead of one per filter.
     QDesign::UnitCircleAngles a;
-    const Sos& qSos = loop.q.qSos();
     for (std::size_t i = 0; i < n; ++i) {
         const double w = toRad(hz[i], loop.fs);
         loop.q.unitCircleAngles(w, a);
         const cplx x = a.x;
-        const cplx q = qSos.evalX(x);
-        const cplx om = loop.q.oneMinusZmQ(a);
+        cplx q, om;
+        loop.q.qAndOneMinusZmQ(a, q, om);
         const cplx p = plant ? plant[i] : loop.plant.evalX(x);
         const cplx c = loop.controller.evalX(x);
         const cplx pn = loop.zmPhatInv.evalX(x);

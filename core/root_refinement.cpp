@@ -135,7 +135,7 @@ CoefficientRoots aberthZRoots(const Polynomial& pIn, const std::vector<cplx>& st
         }
     }
     std::vector<bool> done(d, false);
-    std::vector<double> noise(d, 0.0);
+    std::vector<double> cond(d, 0.0);
     bool all = false;
     int it = 0;
     for (; it < 100 && !all; ++it) {
@@ -145,20 +145,27 @@ CoefficientRoots aberthZRoots(const Polynomial& pIn, const std::vector<cplx>& st
                 continue;
             }
             const NewtonStep n = newtonStep(a, z[k]);
-            // sum_j 1 / (z_k - z_j) as conj / norm: the library's complex division (with its
-            // overflow checks) was most of the time.
-            cplx sum = 0.0;
+            // sum_j 1 / (z_k - z_j) as conj times one reciprocal of the norm: the library's
+            // complex division (with its overflow checks) was most of the time, and two real
+            // divisions per pair still a third of it.
+            double sr = 0.0, si = 0.0;
             for (std::size_t j = 0; j < d; ++j) {
                 if (j != k) {
-                    const cplx dz = z[k] - z[j];
-                    sum += std::conj(dz) / std::norm(dz);
+                    const double dr = z[k].real() - z[j].real(), di = z[k].imag() - z[j].imag();
+                    const double inv = 1.0 / (dr * dr + di * di);
+                    sr += dr * inv;
+                    si -= di * inv;
                 }
             }
+            const cplx sum(sr, si);
             const cplx step = divFast(n.ratio, 1.0 - n.ratio * sum);
             z[k] -= step;
-            noise[k] = n.noise;
             // Converged: the step is at the rounding level, or |g| is below its rounding bound.
             done[k] = std::norm(step) <= 1.6e-31 * std::norm(z[k]) || n.noise >= 1.0;
+            // Relative root error ~ (rounding of g) / (|z| |g'|) = noise |g / (z g')|, from this
+            // last evaluation: the step after it is at the rounding level, so evaluating again at
+            // the final root (a further sweep's worth of Horner) changes nothing that matters.
+            cond[k] = absFast(n.ratio) / absFast(z[k]) * n.noise;
             all = all && done[k];
         }
     }
@@ -169,9 +176,7 @@ CoefficientRoots aberthZRoots(const Polynomial& pIn, const std::vector<cplx>& st
             out.conditionError = std::numeric_limits<double>::infinity();
             continue;
         }
-        // Relative root error ~ (rounding of g) / (|z| |g'|) = noise |g / (z g')|.
-        const NewtonStep n = newtonStep(a, z[k]);
-        out.conditionError = std::max(out.conditionError, std::abs(n.ratio / z[k]) * n.noise);
+        out.conditionError = std::max(out.conditionError, cond[k]);
         if (std::abs(z[k].imag()) <= 1e-13 * std::abs(z[k])) {
             z[k] = z[k].real();
         }

@@ -53,7 +53,7 @@ std::vector<std::array<double, 3>> quadFactors(std::vector<cplx> roots) {
             if (used[j]) {
                 continue;
             }
-            const double d = std::abs(roots[j] - std::conj(r));
+            const double d = std::norm(roots[j] - std::conj(r));  // the order of |.|, no hypot
             if (d < bestDist) {
                 bestDist = d;
                 best = j;
@@ -83,6 +83,7 @@ std::vector<std::array<double, 3>> quadFactors(std::vector<cplx> roots) {
 
 std::vector<Polynomial> Sos::rootFactors(const std::vector<cplx>& roots) {
     std::vector<Polynomial> out;
+    out.reserve(roots.size() / 2 + 1);
     for (const auto& q : quadFactors(roots)) {
         out.push_back(Polynomial{q[0], q[1], q[2]});
     }
@@ -127,10 +128,12 @@ Sos Sos::fromFactors(std::vector<Polynomial> zq, std::vector<Polynomial> pq, dou
             if (zUsed[j]) {
                 continue;
             }
+            // Squared distances: the same order as the distances, without a hypot per pair (the
+            // pairing was a fifth of a 10-band design).
             double d = zr[j].empty() ? 1e300 : INFINITY;
             for (const auto& a : pole.roots) {
                 for (const auto& b : zr[j]) {
-                    d = std::min(d, std::abs(a - b));
+                    d = std::min(d, std::norm(a - b));
                 }
             }
             if (d < bestDist) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/presets.h"
@@ -62,4 +63,25 @@ TEST(PeakOnGrid, RefinesAPeakBetweenGridPoints) {
         2.0 * std::numbers::pi);
     EXPECT_NEAR(q.hz, std::numbers::pi / 2, 1e-6);
     EXPECT_NEAR(q.value, 1.0, 1e-12);
+}
+
+TEST(PeakOnGrid, AMaximumAtAnEndOfTheGridIsThatEnd) {
+    // Increasing over the grid: the maximum over its range is at its last point, exactly.
+    const std::vector<double> grid{0.1, 0.2, 0.4, 0.8};
+    const Peak up = peakOnGrid(
+        grid, [](double w) { return w * w; }, 2.0 * std::numbers::pi);
+    EXPECT_DOUBLE_EQ(up.hz, 0.8);
+    EXPECT_DOUBLE_EQ(up.value, 0.64);
+    // Decreasing: the first point.
+    const Peak down = peakOnGrid(
+        grid, [](double w) { return 1.0 / w; }, 2.0 * std::numbers::pi);
+    EXPECT_DOUBLE_EQ(down.hz, 0.1);
+    EXPECT_EQ(down.value, 10.0);
+}
+
+TEST(PeakOnGrid, NoFiniteValueIsNoPeak) {
+    const std::vector<double> grid{0.1, 0.2, 0.4};
+    const Peak p = peakOnGrid(
+        grid, [](double) { return std::numeric_limits<double>::infinity(); }, 1.0);
+    EXPECT_TRUE(std::isnan(p.value));
 }

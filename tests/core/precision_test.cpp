@@ -138,7 +138,10 @@ struct Oracle {
     }
 
     /// 1 - e^{-jmw} Q(e^{jw}) from expanded polynomials in high precision.
-    C oneMinus(double hz, double fs) const {
+    C oneMinus(double hz, double fs) const { return C{Real(1), Real(0)} - zmq(hz, fs); }
+
+    /// e^{-jmw} Q(e^{jw}) from expanded polynomials in high precision.
+    C zmq(double hz, double fs) const {
         const Real piR = boost::math::constants::pi<Real>();
         const Real wr = 2 * piR * Real(hz) / Real(fs);
         const C x{cos(wr), -sin(wr)};
@@ -157,11 +160,11 @@ struct Oracle {
         } else {
             zmq0 = xm * cdiv(eval(bq, x), aa);
         }
-        C zmq = C{Real(g), Real(0)} * zmq0;
+        C v = C{Real(g), Real(0)} * zmq0;
         if (eta != 0.0) {
-            zmq = zmq * (C{Real(1), Real(0)} - C{Real(eta), Real(0)} * cdiv(eval(a1, x), aa));
+            v = v * (C{Real(1), Real(0)} - C{Real(eta), Real(0)} * cdiv(eval(a1, x), aa));
         }
-        return C{Real(1), Real(0)} - zmq;
+        return v;
     }
 };
 
@@ -251,4 +254,56 @@ TEST(Precision, ClusteredBandsMultiQ) {
                 e.structural, e.sos, e.naive);
     EXPECT_LE(e.structural, 1e-6);
     EXPECT_LE(e.sos, 1e-6);
+}
+
+// The response grids evaluate Q and 1 - z^-m Q together (QDesign::qAndOneMinusZmQ: Q's
+// denominator from the band product of the structural evaluation, issue 16's speed pass). On the
+// design of bench/design_bench at 10 bands, and detuned, with eta and multi-Q, both agree with
+// the 300-digit oracle to 1e-10 relative, as the separate evaluations do.
+TEST(Precision, QAndOneMinusTogetherMatchTheOracleAtTenBands) {
+    DesignSpec base;
+    base.fs = 2500.0;
+    base.m = 2;
+    base.alpha = 0.99;
+    for (int i = 0; i < 10; ++i) {
+        base.bandsHz.push_back(20.0 + 95.0 * i);
+    }
+    DesignSpec detuned = base;
+    detuned.g = 0.8;
+    detuned.eta = 0.5;
+    DesignSpec multi = base;
+    multi.method = Method::MultiQ;
+    for (const DesignSpec& s : {base, detuned, multi}) {
+        const QDesign dut = QDesign::design(s);
+        const Oracle ref(s);
+        double qErr = 0, omErr = 0, sosErr = 0;
+        int points = 0;
+        for (double hz : testGrid(s)) {
+            const C zt = ref.zmq(hz, s.fs), ot = ref.oneMinus(hz, s.fs);
+            const double zAbs = cabs(zt), oAbs = cabs(ot);
+            if (zAbs == 0 || oAbs == 0) {
+                continue;
+            }
+            const double w = toRad(hz, s.fs);
+            QDesign::UnitCircleAngles a;
+            dut.unitCircleAngles(w, a);
+            cplx q, om;
+            dut.qAndOneMinusZmQ(a, q, om);
+            const cplx xm = std::pow(a.x, s.m);
+            const cplx zq = xm * q, zs = xm * dut.qSos().evalX(a.x);
+            qErr = std::max(qErr, cabs(zt - C{Real(zq.real()), Real(zq.imag())}) / zAbs);
+            sosErr = std::max(sosErr, cabs(zt - C{Real(zs.real()), Real(zs.imag())}) / zAbs);
+            omErr = std::max(omErr, cabs(ot - C{Real(om.real()), Real(om.imag())}) / oAbs);
+            ++points;
+        }
+        std::printf(
+            "10 bands, g %.1f, eta %s, %s: Q %.3g, 1 - z^-m Q %.3g, Q by sections %.3g "
+            "(%d points)\n",
+            s.g, s.eta ? "0.5" : "none", s.method == Method::MultiQ ? "multi-Q" : "direct", qErr,
+            omErr, sosErr, points);
+        EXPECT_GT(points, 1000);
+        EXPECT_LE(qErr, 1e-10);
+        EXPECT_LE(omErr, 1e-10);
+        EXPECT_LE(sosErr, 1e-10);
+    }
 }
