@@ -562,18 +562,14 @@ QDesign QDesign::design(const DesignSpec& spec, DesignParts parts) {
     return d;
 }
 
-template <class BandValue>
-cplx QDesign::evalOneMinus(const BandValue& bandValue, cplx x, cplx* aAlpha) const {
+template <class BandProduct>
+cplx QDesign::evalOneMinus(const BandProduct& bandProduct, cplx x, cplx* aAlpha) const {
     const int m = m_spec.m;
-    const std::size_t n = m_w.size();
     // A_beta / A_alpha as the ratio of the two products (one division instead of one per band;
     // every band factor is at most 4 in modulus and at least (1 - r)^2, so neither product leaves
     // the double range for 24 bands).
-    cplx pb = 1.0, pa = 1.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        pb *= bandValue(m_spec.beta, i);
-        pa *= bandValue(m_spec.alpha, i);
-    }
+    const cplx pb = bandProduct(m_spec.beta);
+    const cplx pa = bandProduct(m_spec.alpha);
     if (aAlpha) {
         *aAlpha = pa;
     }
@@ -585,29 +581,29 @@ cplx QDesign::evalOneMinus(const BandValue& bandValue, cplx x, cplx* aAlpha) con
         return (1.0 - g) + g * u0;
     }
     // 1 - g (1 - u0)(1 - eta rho1) = (1 - g) + g [u0 + eta rho1 - u0 eta rho1], rho1 = A_1/A_alpha.
-    cplx p1 = 1.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        p1 *= bandValue(1.0, i);
-    }
-    const cplx e = *m_spec.eta * divFast(p1, pa);
+    const cplx e = *m_spec.eta * divFast(bandProduct(1.0), pa);
     return (1.0 - g) + g * (u0 + e - u0 * e);
 }
 
 cplx QDesign::oneMinusZmQX(cplx x) const {
     return evalOneMinus(
-        [this, x](double r, std::size_t i) {
-            return 1.0 - 2.0 * r * m_cosW[i] * x + r * r * x * x;
+        [this, x](double r) {
+            cplx p = 1.0;
+            for (const double c : m_cosW) {
+                p *= 1.0 - 2.0 * r * c * x + r * r * x * x;
+            }
+            return p;
         },
         x);
 }
 
 void QDesign::unitCircleAngles(double w, UnitCircleAngles& a) const {
-    // Per band, the two angles t1 = w_i - w and t2 = -(w_i + w) enter only through sin(t/2) and
-    // sin(t). Away from the notch (|t1| > kDirectSin) and from Nyquist they come from
-    // angle-addition formulas on precomputed sin/cos(w_i/2) (no cancellation there, and no libm
-    // calls); close to the notch sin is called directly, so the relative accuracy at the notch is
-    // kept. The addition formulas carry an absolute error of ~2 eps in sin(t), i.e. a relative
-    // error of ~2 eps / |t| in a factor with r = 1; 0.01 rad bounds it by 5e-14.
+    // Per band, the two angles t1 = w_i - w and t2 = -(w_i + w) enter only through the product
+    // sin(t1/2) sin(t2/2). Away from the notch (|t1| > kDirectSin) and from Nyquist the sines come
+    // from angle-addition formulas on precomputed sin/cos(w_i/2) (no cancellation there, and no
+    // libm calls); close to the notch sin is called directly, so the relative accuracy at the notch
+    // is kept. The addition formulas carry an absolute error of ~eps in sin(t/2), i.e. a relative
+    // error of ~eps / |sin(t/2)| in a factor with r = 1; 0.01 rad bounds it by 5e-14.
     constexpr double kDirectSin = 0.01;
     const double sw = std::sin(0.5 * w), cw = std::cos(0.5 * w);
     // x = e^{-jw} from the half angle: cos w = 1 - 2 sin^2(w/2), sin w = 2 sin(w/2) cos(w/2).
@@ -615,22 +611,39 @@ void QDesign::unitCircleAngles(double w, UnitCircleAngles& a) const {
     for (std::size_t i = 0; i < m_w.size(); ++i) {
         const double si = m_sinHalf[i], ci = m_cosHalf[i];
         const double t1 = m_w[i] - w;
-        if (std::abs(t1) < kDirectSin) {
-            a.sh1[i] = std::sin(0.5 * t1);
-            a.s1[i] = std::sin(t1);
-        } else {
-            a.sh1[i] = si * cw - ci * sw;
-            a.s1[i] = 2.0 * a.sh1[i] * (ci * cw + si * sw);
-        }
-        if (m_w[i] + w > 2.0 * std::numbers::pi - kDirectSin) {
-            const double t2 = -(m_w[i] + w);
-            a.sh2[i] = std::sin(0.5 * t2);
-            a.s2[i] = std::sin(t2);
-        } else {
-            a.sh2[i] = -(si * cw + ci * sw);
-            a.s2[i] = 2.0 * a.sh2[i] * (ci * cw - si * sw);
-        }
+        const double sh1 = std::abs(t1) < kDirectSin ? std::sin(0.5 * t1) : si * cw - ci * sw;
+        const double sh2 = m_w[i] + w > 2.0 * std::numbers::pi - kDirectSin
+                               ? std::sin(-0.5 * (m_w[i] + w))
+                               : -(si * cw + ci * sw);
+        a.sinProduct[i] = sh1 * sh2;
     }
+}
+
+cplx QDesign::shiftedBandProduct(double r, const UnitCircleAngles& a) const {
+    // e^{jw} (1 - 2 r cos w_i e^{-jw} + r^2 e^{-2jw}) = (1 + r^2) cos w - 2 r cos w_i
+    // + j (1 - r^2) sin w, and (1 + r^2) cos w - 2 r cos w_i = (1 - r)^2 cos w
+    // + 2 r (cos w - cos w_i) with cos w - cos w_i = -2 sin((w_i - w)/2) sin(-(w_i + w)/2):
+    // docs/numerics.md. The imaginary part is the same for every band, and zero at r = 1.
+    const double cosW = a.x.real(), sinW = -a.x.imag();
+    const double c = (1.0 - r) * (1.0 - r) * cosW, fourR = 4.0 * r;
+    const double d = (1.0 - r) * (1.0 + r) * sinW;  // 1 - r^2 without cancellation near r = 1
+    const std::size_t n = m_w.size();
+    double re = 1.0, im = 0.0;
+    if (d == 0.0) {
+        for (std::size_t i = 0; i < n; ++i) {
+            re *= c - fourR * a.sinProduct[i];
+        }
+        return re;
+    }
+    // The products stay finite (every factor lies between (1 - r)^2 and 4 in modulus), so the
+    // textbook complex product is exact as std::complex's, without its NaN recovery branch.
+    for (std::size_t i = 0; i < n; ++i) {
+        const double b = c - fourR * a.sinProduct[i];
+        const double nextRe = re * b - im * d;
+        im = re * d + im * b;
+        re = nextRe;
+    }
+    return {re, im};
 }
 
 cplx QDesign::oneMinusZmQ(double w) const {
@@ -640,24 +653,12 @@ cplx QDesign::oneMinusZmQ(double w) const {
 }
 
 cplx QDesign::oneMinusZmQ(const UnitCircleAngles& a) const {
-    return evalOneMinus(
-        [&a](double r, std::size_t i) {
-            const cplx f1{(1.0 - r) + 2.0 * r * a.sh1[i] * a.sh1[i], -r * a.s1[i]};
-            const cplx f2{(1.0 - r) + 2.0 * r * a.sh2[i] * a.sh2[i], -r * a.s2[i]};
-            return f1 * f2;
-        },
-        a.x);
+    return evalOneMinus([this, &a](double r) { return shiftedBandProduct(r, a); }, a.x);
 }
 
 void QDesign::qAndOneMinusZmQ(const UnitCircleAngles& a, cplx& q, cplx& om) const {
     cplx pa;
-    om = evalOneMinus(
-        [&a](double r, std::size_t i) {
-            const cplx f1{(1.0 - r) + 2.0 * r * a.sh1[i] * a.sh1[i], -r * a.s1[i]};
-            const cplx f2{(1.0 - r) + 2.0 * r * a.sh2[i] * a.sh2[i], -r * a.s2[i]};
-            return f1 * f2;
-        },
-        a.x, &pa);
+    om = evalOneMinus([this, &a](double r) { return shiftedBandProduct(r, a); }, a.x, &pa);
     // x^2 once: each numerator b0 + b1 x + b2 x^2 then costs four real products.
     const double xr = a.x.real(), xi = a.x.imag();
     const double x2r = xr * xr - xi * xi, x2i = 2.0 * xr * xi;
@@ -665,24 +666,15 @@ void QDesign::qAndOneMinusZmQ(const UnitCircleAngles& a, cplx& q, cplx& om) cons
     for (const Biquad& s : m_qSos.sections()) {
         num *= cplx(s.b0 + s.b1 * xr + s.b2 * x2r, s.b1 * xi + s.b2 * x2i);
     }
-    const cplx den = m_qPolePower == 1 ? pa : powi(pa, m_qPolePower);
+    // A_alpha = x^n pa (n bands; shiftedBandProduct), Q's denominator A_alpha^p.
+    const cplx aAlpha = powi(a.x, static_cast<int>(m_w.size())) * pa;
+    const cplx den = m_qPolePower == 1 ? aAlpha : powi(aAlpha, m_qPolePower);
     const double nn = std::norm(num), nd = std::norm(den);
     if (nd > 1e-280 && nd < 1e280 && (nn == 0.0 || (nn > 1e-280 && nn < 1e280))) {
         q = divFast(num, den);
     } else {
         q = m_qSos.evalX(a.x);  // section by section where a product leaves the safe range
     }
-}
-
-cplx QDesign::aAlphaW(const UnitCircleAngles& a) const {
-    const double r = m_spec.alpha;
-    cplx p = 1.0;
-    for (std::size_t i = 0; i < m_w.size(); ++i) {
-        const cplx f1{(1.0 - r) + 2.0 * r * a.sh1[i] * a.sh1[i], -r * a.s1[i]};
-        const cplx f2{(1.0 - r) + 2.0 * r * a.sh2[i] * a.sh2[i], -r * a.s2[i]};
-        p *= f1 * f2;
-    }
-    return p;
 }
 
 double QDesign::oneMinusZmQAbs(double w) const {

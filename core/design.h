@@ -84,9 +84,10 @@ public:
     /// Q(e^{jw}) (including detuning g and the eta cascade), from the SOS realization.
     cplx q(double w) const { return m_qSos.evalW(w); }
     /// 1 - e^{-jmw} Q(e^{jw}), structural evaluation (accurate near notches).
-    /// On the unit circle each band factor is evaluated as (1 - r e^{j(w_i - w)})(1 - r e^{-j(w_i +
-    /// w)}) with 1 - r e^{jt} = (1 - r) + 2 r sin^2(t/2) - j r sin t, which keeps full relative
-    /// accuracy right at the notch (no cancellation).
+    /// On the unit circle the band factors enter as e^{jw} (1 - 2 r cos w_i e^{-jw} + r^2 e^{-j2w})
+    /// = (1 - r)^2 cos w - 4 r sin((w_i - w)/2) sin(-(w_i + w)/2) + j (1 - r^2) sin w
+    /// (docs/numerics.md), which keeps full relative accuracy right at the notch (no
+    /// cancellation).
     cplx oneMinusZmQ(double w) const;
     /// 1 - x^m Q(x) at any complex x = z^-1, structural evaluation.
     cplx oneMinusZmQX(cplx x) const;
@@ -96,16 +97,14 @@ public:
     double oneMinusZmQAbs(double w) const;
 
     /// Per-frequency quantities shared by the unit-circle evaluations at one w: x = e^{-jw} and,
-    /// per band, sin(t/2) and sin(t) of t1 = w_i - w and t2 = -(w_i + w) (accurate at the notch).
+    /// per band, sin((w_i - w)/2) sin(-(w_i + w)/2) (accurate at the notch and at Nyquist).
     struct UnitCircleAngles {
         cplx x;
-        std::array<double, kMaxBandsStorage> sh1{}, s1{}, sh2{}, s2{};
+        std::array<double, kMaxBandsStorage> sinProduct{};
     };
     void unitCircleAngles(double w, UnitCircleAngles& a) const;
     /// oneMinusZmQ at the frequency of `a`.
     cplx oneMinusZmQ(const UnitCircleAngles& a) const;
-    /// A_alpha(e^{jw}) from the band factors at the frequency of `a` (accurate at the notch).
-    cplx aAlphaW(const UnitCircleAngles& a) const;
     /// Q and 1 - z^-m Q at the frequency of `a` together, for the response grids: Q's
     /// denominator A_alpha^p is the band product oneMinusZmQ forms anyway (every pole of Q is a
     /// band pole), its numerator the product of the sections' numerators; the same values as
@@ -146,10 +145,14 @@ public:
     const std::vector<std::string>& warnings() const { return m_warnings; }
 
 private:
-    /// 1 - z^-m Q given a band-factor evaluator bandValue(r, i) = 1 - 2 r cos(w_i) x + r^2 x^2.
-    /// `aAlpha`: if not null, receives the product of the band factors at r = alpha.
-    template <class BandValue>
-    cplx evalOneMinus(const BandValue& bandValue, cplx x, cplx* aAlpha = nullptr) const;
+    /// 1 - z^-m Q given bandProduct(r) = c prod_i (1 - 2 r cos(w_i) x + r^2 x^2), where c may be
+    /// any nonzero factor the same for every r (only ratios of the products enter).
+    /// `aAlpha`: if not null, receives bandProduct(alpha).
+    template <class BandProduct>
+    cplx evalOneMinus(const BandProduct& bandProduct, cplx x, cplx* aAlpha = nullptr) const;
+    /// e^{jnw} A_r(e^{jw}) at the frequency of `a`, n bands: prod_i [(1 - r)^2 cos w -
+    /// 4 r a.sinProduct[i] + j (1 - r^2) sin w]; real at r = 1.
+    cplx shiftedBandProduct(double r, const UnitCircleAngles& a) const;
     DesignSpec m_spec;
     std::vector<double> m_w;
     std::vector<double> m_sinHalf, m_cosHalf;  // sin(w_i/2), cos(w_i/2): unit-circle evaluation

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <complex>
+#include <numbers>
 #include <vector>
 
 namespace waterbed {
@@ -27,6 +28,61 @@ inline cplx divFast(cplx a, cplx b) {
 inline double absFast(cplx v) {
     const double n = v.real() * v.real() + v.imag() * v.imag();
     return n > 1e-300 && n < 1e300 ? std::sqrt(n) : std::abs(v);
+}
+
+/// arg v, as std::arg, to within 1e-15 absolute (an ulp or two of pi; tests/core/polynomial_test
+/// measures it against the long-double atan2) and with atan's relative accuracy within atan(1/32)
+/// of the positive real axis, at a fraction of glibc's atan2 (its rounding-mode save and restore
+/// and correctly-rounded fallback were a fifth of evaluating the responses on a grid).
+///
+/// t = min(|re|, |im|) / max(|re|, |im|) in [0, 1] is split at the nearest c = k / 16:
+/// atan t = atan c + atan u with u = (t - c) / (1 + t c), |u| <= 1/32, and atan u from its
+/// series to u^11 (truncation below u^13 / 13 < 3e-21). Octant and quadrant by reflection.
+/// Zero, non-finite and extreme operands (where u would lose bits) go to std::arg.
+inline double argFast(cplx v) {
+    // atan(k / 16), k = 0..16, the nearest doubles (tests/core/polynomial_test.cpp checks them
+    // against the long-double atan).
+    static constexpr double kAtan16[17] = {
+        0.0,
+        0.06241880999595735,
+        0.12435499454676144,
+        0.18534794999569476,
+        0.24497866312686414,
+        0.30288486837497142,
+        0.35877067027057225,
+        0.41241044159738732,
+        0.46364760900080609,
+        0.51238946031073773,
+        0.55859931534356244,
+        0.60228734613496415,
+        0.64350110879328437,
+        0.68231655487474807,
+        0.71882999962162453,
+        0.75315128096219441,
+        0.78539816339744828,
+    };
+    constexpr double kPi = std::numbers::pi, kHalfPi = std::numbers::pi / 2;
+    const double ax = std::abs(v.real()), ay = std::abs(v.imag());
+    const bool steep = ay > ax;
+    const double hi = steep ? ay : ax, lo = steep ? ax : ay;
+    if (!(hi > 1e-290 && hi < 1e290)) {  // also NaN and infinity
+        return std::arg(v);
+    }
+    const int k = static_cast<int>(16.0 * (lo / hi) + 0.5);
+    const double c = k * 0.0625;
+    const double u = (lo - c * hi) / (hi + c * lo);
+    const double u2 = u * u;
+    const double atanU =
+        u +
+        u * u2 * (-1.0 / 3 + u2 * (1.0 / 5 + u2 * (-1.0 / 7 + u2 * (1.0 / 9 + u2 * (-1.0 / 11)))));
+    double r = kAtan16[k] + atanU;
+    if (steep) {
+        r = kHalfPi - r;
+    }
+    if (v.real() < 0.0) {
+        r = kPi - r;
+    }
+    return std::copysign(r, v.imag());
 }
 
 /// A real polynomial in z^-1 with ascending coefficients.

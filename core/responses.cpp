@@ -7,7 +7,7 @@ namespace waterbed {
 namespace {
 
 double safeArg(cplx v) {
-    return std::isfinite(v.real()) && std::isfinite(v.imag()) ? std::arg(v) : 0.0;
+    return std::isfinite(v.real()) && std::isfinite(v.imag()) ? argFast(v) : 0.0;
 }
 
 /// `plant`: the plant's values at hz, or nullptr for the model's.

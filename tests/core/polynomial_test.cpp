@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <iostream>
+#include <limits>
+
 using namespace waterbed;
 
 TEST(Polynomial, MultiplyAndEvaluate) {
@@ -15,4 +20,77 @@ TEST(Polynomial, ZRootsOfQuadraticAreExactConjugates) {
     ASSERT_EQ(r.size(), 2u);
     EXPECT_NEAR(std::abs(r[0]), 0.9, 1e-15);
     EXPECT_EQ(r[0], std::conj(r[1]));
+}
+
+// argFast against the long-double atan2 (64-bit mantissa, an independent and more precise
+// computation): the table, every octant and quadrant, the k / 16 split points, small angles
+// (relative accuracy) and the operands it hands to std::arg.
+TEST(ArgFast, TableIsTheNearestDoubleOfAtan) {
+    // Reproduce the table through argFast itself: arg(16 + j k) = atan(k / 16) exactly at the
+    // split points (u = 0 there).
+    for (int k = 0; k <= 16; ++k) {
+        const double want = static_cast<double>(std::atan(static_cast<long double>(k) / 16.0L));
+        EXPECT_EQ(argFast(cplx(16.0, k)), want) << "k = " << k;
+    }
+}
+
+TEST(ArgFast, WithinOneEMinus15OfTheLongDoubleAtan2) {
+    std::uint64_t state = 0x9E3779B97F4A7C15ull;
+    auto next = [&state] {  // splitmix64: deterministic, no <random> distribution differences
+        state += 0x9E3779B97F4A7C15ull;
+        std::uint64_t z = state;
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+    };
+    double worstAbs = 0, worstRel = 0;
+    auto check = [&](double re, double im) {
+        const long double want =
+            std::atan2(static_cast<long double>(im), static_cast<long double>(re));
+        const double got = argFast(cplx(re, im));
+        const double err = static_cast<double>(std::abs(static_cast<long double>(got) - want));
+        worstAbs = std::max(worstAbs, err);
+        if (re > 0 && std::abs(im) < re / 32 && want != 0) {
+            worstRel = std::max(worstRel, err / static_cast<double>(std::abs(want)));
+        }
+    };
+    for (int i = 0; i < 200000; ++i) {
+        const double a = (2 * next() - 1) * 3.14159265358979;
+        const double mag = std::pow(10.0, 400 * next() - 200);
+        check(mag * std::cos(a), mag * std::sin(a));
+    }
+    for (int k = 0; k < 16; ++k) {  // both sides of every split point, in all eight octants
+        for (double d : {-1e-15, 0.0, 1e-15}) {
+            const double t = (k + 0.5) / 16 + d;
+            for (double sx : {1.0, -1.0}) {
+                for (double sy : {1.0, -1.0}) {
+                    check(sx, sy * t);
+                    check(sx * t, sy);
+                }
+            }
+        }
+    }
+    for (double small : {1e-300, 1e-200, 1e-30, 1e-17, 1e-8, 1e-3}) {
+        check(1.0, small);
+        check(1.0, -small);
+        check(-1.0, small);
+        check(small, 1.0);
+    }
+    std::cout << "argFast: worst absolute error " << worstAbs << ", worst relative error near the "
+              << "positive real axis " << worstRel << "\n";
+    EXPECT_LE(worstAbs, 1e-15);
+    EXPECT_LE(worstRel, 4e-16);
+}
+
+TEST(ArgFast, AgreesWithStdArgOnZerosAxesAndNonFiniteValues) {
+    const double inf = std::numeric_limits<double>::infinity();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (cplx v : {cplx(0.0, 0.0), cplx(-0.0, 0.0), cplx(0.0, -0.0), cplx(-0.0, -0.0),
+                   cplx(1.0, 0.0), cplx(-1.0, 0.0), cplx(-1.0, -0.0), cplx(0.0, 2.0),
+                   cplx(0.0, -2.0), cplx(inf, 1.0), cplx(-inf, 1.0), cplx(1.0, -inf),
+                   cplx(inf, inf), cplx(1e-310, 1e-310), cplx(1e300, 1e-300)}) {
+        EXPECT_EQ(argFast(v), std::arg(v)) << v;
+    }
+    EXPECT_TRUE(std::isnan(argFast(cplx(nan, 1.0))));
+    EXPECT_TRUE(std::isnan(argFast(cplx(1.0, nan))));
 }
