@@ -15,20 +15,6 @@ double toDb(double mag) {
     return std::clamp(20.0 * std::log10(mag), kDbFloor, kDbCeil);
 }
 
-double normToDb(cplx v) {
-    const double n = std::norm(v);
-    if (std::isnan(n) || n <= 0.0) {
-        return kDbFloor;
-    }
-    if (!std::isfinite(n)) {
-        return kDbCeil;
-    }
-    // 10 log10 n as (10 / ln 10) ln n: glibc's log10 is a log and a correction, twice the cost,
-    // for a difference of an ulp or two.
-    constexpr double k10OverLn10 = 4.3429448190325182765;
-    return std::clamp(k10OverLn10 * std::log(n), kDbFloor, kDbCeil);
-}
-
 void unwrapRadToDegInPlace(std::vector<double>& v) {
     constexpr double kPi = 3.14159265358979323846;
     double offset = 0, prev = 0;

@@ -659,12 +659,13 @@ cplx QDesign::oneMinusZmQ(const UnitCircleAngles& a) const {
 void QDesign::qAndOneMinusZmQ(const UnitCircleAngles& a, cplx& q, cplx& om) const {
     cplx pa;
     om = evalOneMinus([this, &a](double r) { return shiftedBandProduct(r, a); }, a.x, &pa);
-    // x^2 once: each numerator b0 + b1 x + b2 x^2 then costs four real products.
+    // x^2 once: each numerator b0 + b1 x + b2 x^2 then costs four real products. The product is
+    // range-checked below (a NaN or infinity there takes the section-by-section path).
     const double xr = a.x.real(), xi = a.x.imag();
     const double x2r = xr * xr - xi * xi, x2i = 2.0 * xr * xi;
     cplx num = m_qSos.gain();
     for (const Biquad& s : m_qSos.sections()) {
-        num *= cplx(s.b0 + s.b1 * xr + s.b2 * x2r, s.b1 * xi + s.b2 * x2i);
+        num = mulFast(num, cplx(s.b0 + s.b1 * xr + s.b2 * x2r, s.b1 * xi + s.b2 * x2i));
     }
     // A_alpha = x^n pa (n bands; shiftedBandProduct), Q's denominator A_alpha^p.
     const cplx aAlpha = powi(a.x, static_cast<int>(m_w.size())) * pa;

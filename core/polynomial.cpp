@@ -167,9 +167,16 @@ Polynomial dropLeading(const Polynomial& p, int s) {
 }
 
 cplx powi(cplx v, int k) {
+    // Binary powering: ceil(log2 k) squarings and at most as many products, each a rounding of
+    // ~eps relative, the same error order (k eps) as k successive products.
     cplx r = 1.0;
-    for (int i = 0; i < k; ++i) {
-        r *= v;
+    for (; k > 0; k >>= 1) {
+        if (k & 1) {
+            r *= v;
+        }
+        if (k > 1) {
+            v *= v;
+        }
     }
     return r;
 }

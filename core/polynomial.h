@@ -22,6 +22,14 @@ inline cplx divFast(cplx a, cplx b) {
             (a.imag() * b.real() - a.real() * b.imag()) / d};
 }
 
+/// a * b as the textbook product, without the C99 recovery of infinities that std::complex runs
+/// when the result is NaN + jNaN: for operands known to be finite, where the caller checks the
+/// result's range anyway (a product of overflowing factors comes out inf or NaN here, never a
+/// wrong finite value).
+inline cplx mulFast(cplx a, cplx b) {
+    return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
+
 /// |v| as sqrt(norm v) where norm v is a normal double, std::abs (hypot, which scales against
 /// overflow and underflow) elsewhere: in the tuner's peak and band searches hypot was an eighth
 /// of the time. Within the normal range the two differ by at most an ulp or two.
@@ -132,7 +140,7 @@ private:
 /// them if p has fewer.
 Polynomial dropLeading(const Polynomial& p, int s);
 
-/// v^k by repeated multiplication, k >= 0 (std::pow on complex goes through exp and log).
+/// v^k by binary powering, k >= 0 (std::pow on complex goes through exp and log).
 cplx powi(cplx v, int k);
 
 /// Real polynomial with the given z-plane roots (complex roots must come in conjugate pairs),
