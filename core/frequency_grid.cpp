@@ -1,7 +1,9 @@
 #include "core/frequency_grid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <numbers>
 
@@ -57,17 +59,24 @@ std::vector<double> bandRefinedGrid(const std::vector<double>& bandsRad, double 
     }
     w.back() = kPi;
     if (refine) {
+        // The log-spaced part is ascending; the band points are sorted on their own and merged
+        // in (a sort of the whole grid was a third of building it).
         const double h = std::max(1.0 - alpha, 1e-12);
+        std::array<double, 25> offsets;
+        for (int k = -16; k <= 8; ++k) {
+            offsets[static_cast<std::size_t>(k + 16)] = h * std::pow(10.0, k / 4.0);
+        }
+        const auto logSpaced = static_cast<std::ptrdiff_t>(w.size());
         for (double wi : bandsRad) {
             w.push_back(wi);
-            for (int k = -16; k <= 8; ++k) {
-                const double off = h * std::pow(10.0, k / 4.0);
+            for (double off : offsets) {
                 w.push_back(wi - off);
                 w.push_back(wi + off);
             }
         }
+        std::sort(w.begin() + logSpaced, w.end());
+        std::inplace_merge(w.begin(), w.begin() + logSpaced, w.end());
     }
-    std::sort(w.begin(), w.end());
     std::vector<double> out;
     out.reserve(w.size());
     for (double v : w) {

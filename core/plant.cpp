@@ -60,9 +60,21 @@ NominalInverse nominalInverse(const TransferFunction& plant, double fs, const In
             }
             return c;
         }();
+        // |B| on the unit circle is at most |gain| prod_f sum_k |f_k| (triangle inequality): a
+        // gain above that bound's share passes without the grid (the wafer stage's does).
+        double bound = std::abs(plant.num.gain);
+        for (const Polynomial& f : plant.num.factors) {
+            double s = 0.0;
+            for (double c : f.coeffs()) {
+                s += std::abs(c);
+            }
+            bound *= s;
+        }
         double peak2 = at * at;
-        for (const cplx& x : circle) {
-            peak2 = std::max(peak2, std::norm(plant.num.evalX(x)));
+        if (!(at > rule.minRelativeGain * bound)) {
+            for (const cplx& x : circle) {
+                peak2 = std::max(peak2, std::norm(plant.num.evalX(x)));
+            }
         }
         const double peak = std::sqrt(peak2);
         if (!(at > rule.minRelativeGain * peak)) {

@@ -17,9 +17,11 @@ using cplx = std::complex<double>;
 /// a / b without the overflow/NaN bookkeeping of the C99 complex division (__divdc3), which
 /// dominates frequency-response loops; the operands here are finite and far from overflow.
 inline cplx divFast(cplx a, cplx b) {
-    const double d = b.real() * b.real() + b.imag() * b.imag();
-    return {(a.real() * b.real() + a.imag() * b.imag()) / d,
-            (a.imag() * b.real() - a.real() * b.imag()) / d};
+    // One division and two products (within 1.5 ulps of the two quotients): divisions are the
+    // slowest instruction of the response loops.
+    const double inv = 1.0 / (b.real() * b.real() + b.imag() * b.imag());
+    return {(a.real() * b.real() + a.imag() * b.imag()) * inv,
+            (a.imag() * b.real() - a.real() * b.imag()) * inv};
 }
 
 /// a * b as the textbook product, without the C99 recovery of infinities that std::complex runs
@@ -46,7 +48,7 @@ inline double absFast(cplx v) {
 /// t = min(|re|, |im|) / max(|re|, |im|) in [0, 1] is split at the nearest c = k / 16:
 /// atan t = atan c + atan u with u = (t - c) / (1 + t c), |u| <= 1/32, and atan u from its
 /// series to u^11 (truncation below u^13 / 13 < 3e-21). Octant and quadrant by reflection.
-/// Zero, non-finite and extreme operands (where u would lose bits) go to std::arg.
+/// Zero, non-finite and operands beyond 1e+-30 (outside single precision's range) go to std::arg.
 inline double argFast(cplx v) {
     // atan(k / 16), k = 0..16, the nearest doubles (tests/core/polynomial_test.cpp checks them
     // against the long-double atan).
@@ -73,10 +75,13 @@ inline double argFast(cplx v) {
     const double ax = std::abs(v.real()), ay = std::abs(v.imag());
     const bool steep = ay > ax;
     const double hi = steep ? ay : ax, lo = steep ? ax : ay;
-    if (!(hi > 1e-290 && hi < 1e290)) {  // also NaN and infinity
+    if (!(hi > 1e-30 && hi < 1e30)) {  // also NaN and infinity; keeps lo and hi floats below
         return std::arg(v);
     }
-    const int k = static_cast<int>(16.0 * (lo / hi) + 0.5);
+    // k needs t only to well within 1/32: a single-precision quotient (faster than a double one)
+    // leaves |u| <= 1/32 + 1e-7.
+    const int k =
+        static_cast<int>(16.0f * (static_cast<float>(lo) / static_cast<float>(hi)) + 0.5f);
     const double c = k * 0.0625;
     const double u = (lo - c * hi) / (hi + c * lo);
     const double u2 = u * u;
