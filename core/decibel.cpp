@@ -17,6 +17,7 @@ double toDb(double mag) {
 
 void unwrapRadToDegInPlace(std::vector<double>& v) {
     constexpr double kPi = 3.14159265358979323846;
+    constexpr double kDegPerRad = 180.0 / kPi;
     double offset = 0, prev = 0;
     for (std::size_t i = 0; i < v.size(); ++i) {
         double cur = v[i] + offset;
@@ -31,7 +32,7 @@ void unwrapRadToDegInPlace(std::vector<double>& v) {
             }
         }
         prev = cur;
-        v[i] = cur * 180.0 / kPi;
+        v[i] = cur * kDegPerRad;  // a product, not a division per point: an ulp apart
     }
 }
 

@@ -627,23 +627,33 @@ cplx QDesign::shiftedBandProduct(double r, const UnitCircleAngles& a) const {
     const double cosW = a.x.real(), sinW = -a.x.imag();
     const double c = (1.0 - r) * (1.0 - r) * cosW, fourR = 4.0 * r;
     const double d = (1.0 - r) * (1.0 + r) * sinW;  // 1 - r^2 without cancellation near r = 1
+    // Two running products (even and odd bands), multiplied at the end: the loop is a chain of
+    // dependent products, and two chains run in parallel.
     const std::size_t n = m_w.size();
-    double re = 1.0, im = 0.0;
     if (d == 0.0) {
-        for (std::size_t i = 0; i < n; ++i) {
-            re *= c - fourR * a.sinProduct[i];
+        double p0 = 1.0, p1 = 1.0;
+        std::size_t i = 0;
+        for (; i + 1 < n; i += 2) {
+            p0 *= c - fourR * a.sinProduct[i];
+            p1 *= c - fourR * a.sinProduct[i + 1];
         }
-        return re;
+        if (i < n) {
+            p0 *= c - fourR * a.sinProduct[i];
+        }
+        return p0 * p1;
     }
     // The products stay finite (every factor lies between (1 - r)^2 and 4 in modulus), so the
-    // textbook complex product is exact as std::complex's, without its NaN recovery branch.
-    for (std::size_t i = 0; i < n; ++i) {
-        const double b = c - fourR * a.sinProduct[i];
-        const double nextRe = re * b - im * d;
-        im = re * d + im * b;
-        re = nextRe;
+    // textbook complex product is exactly std::complex's, without its NaN recovery branch.
+    cplx p0 = 1.0, p1 = 1.0;
+    std::size_t i = 0;
+    for (; i + 1 < n; i += 2) {
+        p0 = mulFast(p0, cplx(c - fourR * a.sinProduct[i], d));
+        p1 = mulFast(p1, cplx(c - fourR * a.sinProduct[i + 1], d));
     }
-    return {re, im};
+    if (i < n) {
+        p0 = mulFast(p0, cplx(c - fourR * a.sinProduct[i], d));
+    }
+    return mulFast(p0, p1);
 }
 
 cplx QDesign::oneMinusZmQ(double w) const {
@@ -663,10 +673,21 @@ void QDesign::qAndOneMinusZmQ(const UnitCircleAngles& a, cplx& q, cplx& om) cons
     // range-checked below (a NaN or infinity there takes the section-by-section path).
     const double xr = a.x.real(), xi = a.x.imag();
     const double x2r = xr * xr - xi * xi, x2i = 2.0 * xr * xi;
-    cplx num = m_qSos.gain();
-    for (const Biquad& s : m_qSos.sections()) {
-        num = mulFast(num, cplx(s.b0 + s.b1 * xr + s.b2 * x2r, s.b1 * xi + s.b2 * x2i));
+    // Two running products (even and odd sections), as in shiftedBandProduct.
+    const std::vector<Biquad>& sections = m_qSos.sections();
+    auto numerator = [xr, xi, x2r, x2i](const Biquad& s) {
+        return cplx(s.b0 + s.b1 * xr + s.b2 * x2r, s.b1 * xi + s.b2 * x2i);
+    };
+    cplx num0 = m_qSos.gain(), num1 = 1.0;
+    std::size_t k = 0;
+    for (; k + 1 < sections.size(); k += 2) {
+        num0 = mulFast(num0, numerator(sections[k]));
+        num1 = mulFast(num1, numerator(sections[k + 1]));
     }
+    if (k < sections.size()) {
+        num0 = mulFast(num0, numerator(sections[k]));
+    }
+    const cplx num = mulFast(num0, num1);
     // A_alpha = x^n pa (n bands; shiftedBandProduct), Q's denominator A_alpha^p.
     const cplx aAlpha = powi(a.x, static_cast<int>(m_w.size())) * pa;
     const cplx den = m_qPolePower == 1 ? aAlpha : powi(aAlpha, m_qPolePower);

@@ -7,23 +7,41 @@
 
 namespace waterbed {
 
-cplx FactoredPoly::evalX(cplx x) const {
-    // Factors of degree <= 2 (nearly all of them) by their closed form with real coefficients,
-    // c0 + x (c1 + c2 x): the generic complex Horner loop was a fifth of evaluating the
-    // responses on a grid (plant, controller and inverse at every point).
-    cplx v = gain;
-    for (const auto& f : factors) {
+namespace {
+
+/// gain * prod_f f(x), each factor of degree <= 2 by its closed form c0 + x (c1 + c2 x) with real
+/// coefficients; `Mul` the complex product.
+template <class Mul>
+cplx factoredValue(const FactoredPoly& p, cplx x, Mul mul) {
+    cplx v = p.gain;
+    for (const auto& f : p.factors) {
         const std::vector<double>& c = f.coeffs();
         if (c.size() == 3) {
             const cplx t(c[1] + c[2] * x.real(), c[2] * x.imag());
-            v *= c[0] + x * t;
+            v = mul(v, c[0] + mul(x, t));
         } else if (c.size() == 2) {
-            v *= cplx(c[0] + c[1] * x.real(), c[1] * x.imag());
+            v = mul(v, cplx(c[0] + c[1] * x.real(), c[1] * x.imag()));
         } else {
-            v *= f.evalX(x);
+            v = mul(v, f.evalX(x));
         }
     }
     return v;
+}
+
+}  // namespace
+
+cplx FactoredPoly::evalX(cplx x) const {
+    // Factors of degree <= 2 (nearly all of them) by their closed form with real coefficients:
+    // the generic complex Horner loop was a fifth of evaluating the responses on a grid (plant,
+    // controller and inverse at every point). The products are the textbook ones; where that
+    // gives a NaN (an infinite operand or an overflow, where std::complex's C99 recovery would
+    // have answered an infinity) the value is recomputed with std::complex's products, so the
+    // result is exactly std::complex's in every case.
+    const cplx v = factoredValue(*this, x, mulFast);
+    if (!std::isnan(v.real()) && !std::isnan(v.imag())) {
+        return v;
+    }
+    return factoredValue(*this, x, [](cplx a, cplx b) { return a * b; });
 }
 
 cplx FactoredPoly::derivX(cplx x) const {
