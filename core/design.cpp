@@ -669,6 +669,16 @@ cplx QDesign::oneMinusZmQ(const UnitCircleAngles& a) const {
 void QDesign::qAndOneMinusZmQ(const UnitCircleAngles& a, cplx& q, cplx& om) const {
     cplx pa;
     om = evalOneMinus([this, &a](double r) { return shiftedBandProduct(r, a); }, a.x, &pa);
+    // Where |Q| is not small against |1 - z^-m Q|, Q = (1 - (1 - z^-m Q)) z^m, |z^m| = 1, from
+    // the structural value at the cost of one subtraction: its absolute error, a few eps times
+    // max(1, |1 - z^-m Q|), is at most ~1e-13 relative to Q when |Q| >= 0.01 max(1, |om|). Below
+    // that the subtraction would cancel, and Q comes from its numerator sections over A_alpha^p.
+    constexpr double kDirectNorm = 1e-4;  // (0.01)^2, on squared magnitudes
+    const cplx zmq = 1.0 - om;
+    if (std::norm(zmq) >= kDirectNorm * std::max(1.0, std::norm(om))) {
+        q = mulFast(zmq, std::conj(powi(a.x, m_spec.m)));
+        return;
+    }
     // x^2 once: each numerator b0 + b1 x + b2 x^2 then costs four real products. The product is
     // range-checked below (a NaN or infinity there takes the section-by-section path).
     const double xr = a.x.real(), xi = a.x.imag();

@@ -273,17 +273,24 @@ TEST(Precision, QAndOneMinusTogetherMatchTheOracleAtTenBands) {
     detuned.eta = 0.5;
     DesignSpec multi = base;
     multi.method = Method::MultiQ;
-    for (const DesignSpec& s : {base, detuned, multi}) {
+    // |Q| small over much of the grid: qAndOneMinusZmQ forms Q from 1 - z^-m Q only where
+    // |Q| >= 0.01 max(1, |1 - z^-m Q|), from Q's numerator sections elsewhere; multi-Q and this
+    // weak detuning take both paths.
+    DesignSpec weak = base;
+    weak.g = 0.02;
+    int smallQSpecs = 0;
+    for (const DesignSpec& s : {base, detuned, multi, weak}) {
         const QDesign dut = QDesign::design(s);
         const Oracle ref(s);
         double qErr = 0, omErr = 0, sosErr = 0;
-        int points = 0;
+        int points = 0, smallQ = 0;
         for (double hz : testGrid(s)) {
             const C zt = ref.zmq(hz, s.fs), ot = ref.oneMinus(hz, s.fs);
             const double zAbs = cabs(zt), oAbs = cabs(ot);
             if (zAbs == 0 || oAbs == 0) {
                 continue;
             }
+            smallQ += zAbs < 0.01 * std::max(1.0, oAbs) ? 1 : 0;
             const double w = toRad(hz, s.fs);
             QDesign::UnitCircleAngles a;
             dut.unitCircleAngles(w, a);
@@ -297,13 +304,15 @@ TEST(Precision, QAndOneMinusTogetherMatchTheOracleAtTenBands) {
             ++points;
         }
         std::printf(
-            "10 bands, g %.1f, eta %s, %s: Q %.3g, 1 - z^-m Q %.3g, Q by sections %.3g "
-            "(%d points)\n",
-            s.g, s.eta ? "0.5" : "none", s.method == Method::MultiQ ? "multi-Q" : "direct", qErr,
-            omErr, sosErr, points);
+            "10 bands, g %g, beta %g, eta %s, %s: Q %.3g, 1 - z^-m Q %.3g, Q by sections %.3g "
+            "(%d points, %d with |Q| < 0.01 max(1, |1 - z^-m Q|))\n",
+            s.g, s.beta, s.eta ? "0.5" : "none", s.method == Method::MultiQ ? "multi-Q" : "direct",
+            qErr, omErr, sosErr, points, smallQ);
+        smallQSpecs += smallQ > 100 ? 1 : 0;
         EXPECT_GT(points, 1000);
         EXPECT_LE(qErr, 1e-10);
         EXPECT_LE(omErr, 1e-10);
         EXPECT_LE(sosErr, 1e-10);
     }
+    EXPECT_GE(smallQSpecs, 1);  // the sections path was exercised
 }
