@@ -447,7 +447,7 @@ std::vector<std::string> designWarnings(const QDesign& d) {
     }
     int unstable = 0;
     for (const auto& z : d.oneMinusZmQSos().zeros()) {
-        unstable += std::abs(z) > 1.0 + 1e-12;
+        unstable += std::norm(z) > (1.0 + 1e-12) * (1.0 + 1e-12);  // |z| > 1 + 1e-12, no hypot
     }
     if (unstable > 0) {
         w.push_back("1 - z^-m Q has " + std::to_string(unstable) +
@@ -505,6 +505,10 @@ QDesign QDesign::design(const DesignSpec& spec, DesignParts parts) {
     validate(spec);
     QDesign d;
     d.m_spec = spec;
+    const std::size_t bands = spec.bandsHz.size();
+    for (auto* v : {&d.m_w, &d.m_sinHalf, &d.m_cosHalf, &d.m_cosW}) {
+        v->reserve(bands);
+    }
     for (double f : spec.bandsHz) {
         d.m_w.push_back(toRad(f, spec.fs));
     }

@@ -73,6 +73,7 @@ DdPoly ddAxpy(Dd s, const DdPoly& a, const DdPoly& b) {  // s a + b
 
 DdPoly toDd(const Polynomial& p) {
     DdPoly r;
+    r.reserve(p.size());
     for (double v : p.coeffs()) {
         r.push_back({v, 0.0});
     }
@@ -81,6 +82,7 @@ DdPoly toDd(const Polynomial& p) {
 
 Polynomial toDouble(const DdPoly& p) {
     std::vector<double> c;
+    c.reserve(p.size());
     for (const Dd& v : p) {
         c.push_back(v.hi + v.lo);
     }

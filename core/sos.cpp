@@ -237,10 +237,31 @@ std::vector<SosRow> Sos::rows() const {
 }
 
 Polynomial Sos::numerator() const {
-    Polynomial p{m_gain};
+    // In place, one allocation: times b0 + b1 x + b2 x^2 from the top coefficient down, each new
+    // coefficient summed in operator*'s order ((p[k-2] b2 + p[k-1] b1) + p[k] b0), so the result
+    // is the same to the bit as the product of the sections (a design checks its numerator
+    // against the sections on every edit; the allocating products were a twentieth of it).
+    std::vector<double> c;
+    c.reserve(2 * m_sections.size() + 1);
+    c.push_back(m_gain);
     for (const auto& s : m_sections) {
-        p = p * Polynomial{s.b0, s.b1, s.b2};
+        const std::size_t n = c.size();
+        c.resize(n + 2, 0.0);
+        for (std::size_t k = n + 2; k-- > 0;) {
+            double v = 0.0;
+            if (k >= 2 && k - 2 < n) {
+                v += c[k - 2] * s.b2;
+            }
+            if (k >= 1 && k - 1 < n) {
+                v += c[k - 1] * s.b1;
+            }
+            if (k < n) {
+                v += c[k] * s.b0;
+            }
+            c[k] = v;
+        }
     }
+    Polynomial p(std::move(c));
     return p.trim();
 }
 
