@@ -366,7 +366,7 @@ OneMinusZeros multiQOneMinusZeros(const DesignSpec& spec, const FactoredPoly& aA
         out.computed.insert(out.computed.end(), r.begin(), r.end());
     }
     for (auto& z : out.computed) {
-        if (std::abs(z.imag()) <= 1e-13 * std::max(1.0, std::abs(z))) {
+        if (std::abs(z.imag()) <= 1e-13 * std::max(1.0, absFast(z))) {
             z = z.real();
         }
     }
@@ -517,8 +517,8 @@ QDesign QDesign::design(const DesignSpec& spec, DesignParts parts) {
         d.m_cosHalf.push_back(std::cos(0.5 * w));
         d.m_cosW.push_back(std::cos(w));
     }
-    d.m_aAlpha = FactoredPoly::bandPoly(d.m_w, spec.alpha);
-    d.m_aBeta = FactoredPoly::bandPoly(d.m_w, spec.beta);
+    d.m_aAlpha = FactoredPoly::bandPolyFromCos(d.m_cosW, spec.alpha);
+    d.m_aBeta = FactoredPoly::bandPolyFromCos(d.m_cosW, spec.beta);
     for (const auto& z : spec.fixedZeros) {
         d.m_b0.factors.push_back(fixedZeroFactor(z, spec.fs));
     }

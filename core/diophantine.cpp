@@ -240,11 +240,12 @@ BandDiophantine BandDiophantine::solve(BandEquation eq) {
     s.m_eq = std::move(eq);
     const BandEquation& e = s.m_eq;
     const int m = e.m;
+    s.m_cosW.reserve(e.bandsRad.size());
     for (double w : e.bandsRad) {
         s.m_cosW.push_back(std::cos(w));
     }
-    s.m_aAlpha = FactoredPoly::bandPoly(e.bandsRad, e.alpha);
-    s.m_aBeta = FactoredPoly::bandPoly(e.bandsRad, e.beta);
+    s.m_aAlpha = FactoredPoly::bandPolyFromCos(s.m_cosW, e.alpha);
+    s.m_aBeta = FactoredPoly::bandPolyFromCos(s.m_cosW, e.beta);
     const FactoredPoly& aA = s.m_aAlpha;
     const FactoredPoly& aB = s.m_aBeta;
     const DdBands bands = ddBands(s.m_cosW, e.alpha, e.beta);

@@ -85,10 +85,19 @@ int FactoredPoly::degree() const {
 }
 
 FactoredPoly FactoredPoly::bandPoly(const std::vector<double>& w, double r) {
-    FactoredPoly p;
-    p.factors.reserve(w.size());
+    std::vector<double> cosW;
+    cosW.reserve(w.size());
     for (double wi : w) {
-        p.factors.push_back(Polynomial{1.0, -2.0 * r * std::cos(wi), r * r});
+        cosW.push_back(std::cos(wi));
+    }
+    return bandPolyFromCos(cosW, r);
+}
+
+FactoredPoly FactoredPoly::bandPolyFromCos(const std::vector<double>& cosW, double r) {
+    FactoredPoly p;
+    p.factors.reserve(cosW.size());
+    for (double c : cosW) {
+        p.factors.push_back(Polynomial{1.0, -2.0 * r * c, r * r});
     }
     return p;
 }

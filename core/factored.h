@@ -27,6 +27,9 @@ struct FactoredPoly {
     /// prod_i (1 - 2 r cos(w_i) z^-1 + r^2 z^-2): A_alpha / A_beta of Y eq. (11) with r = alpha,
     /// beta.
     static FactoredPoly bandPoly(const std::vector<double>& w, double r);
+    /// The same from the c_i = cos(w_i) (a design has them already: one cos per band, not one
+    /// per band and polynomial).
+    static FactoredPoly bandPolyFromCos(const std::vector<double>& cosW, double r);
     /// gain * prod(1 - r_i z^-1), conjugate pairs combined into real second-order factors.
     static FactoredPoly fromZRoots(const std::vector<cplx>& roots, double gain = 1.0);
 };

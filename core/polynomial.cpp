@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace waterbed {
 
@@ -111,7 +112,7 @@ namespace {
 
 /// The z-roots of a + b z^-1 + c z^-2 (a, c != 0), i.e. of a z^2 + b z + c, in closed form:
 /// exact conjugates for real coefficients.
-std::vector<cplx> quadraticZRoots(double a, double b, double c) {
+std::array<cplx, 2> quadraticZRoots(double a, double b, double c) {
     const double disc = b * b - 4 * a * c;
     if (disc < 0) {
         const cplx r(-b / (2 * a), std::sqrt(-disc) / (2 * std::abs(a)));
@@ -126,13 +127,31 @@ std::vector<cplx> quadraticZRoots(double a, double b, double c) {
 
 }  // namespace
 
+Polynomial::SmallRoots Polynomial::smallZRoots() const {
+    SmallRoots r;
+    if (m_c.size() == 3 && m_c[0] != 0.0 && m_c[2] != 0.0) {
+        r.z = quadraticZRoots(m_c[0], m_c[1], m_c[2]);
+        r.n = 2;
+        return r;
+    }
+    const std::vector<cplx> v = zRoots();
+    if (v.size() > r.z.size()) {
+        throw std::invalid_argument("Polynomial::smallZRoots: degree above 2");
+    }
+    for (const cplx& z : v) {
+        r.z[r.n++] = z;
+    }
+    return r;
+}
+
 std::vector<cplx> Polynomial::zRoots() const {
     // p(z^-1) = sum p_k z^-k = z^-d sum p_k z^(d-k): the z-roots are the roots of the polynomial
     // whose descending coefficients are p_0..p_d, i.e. ascending coefficients p_d..p_0 in z.
     if (m_c.size() == 3 && m_c[0] != 0.0 && m_c[2] != 0.0) {
         // The second-order factors of every design, without the copies below (a design asks
         // for the roots of each of its sections' factors).
-        return quadraticZRoots(m_c[0], m_c[1], m_c[2]);
+        const std::array<cplx, 2> q = quadraticZRoots(m_c[0], m_c[1], m_c[2]);
+        return {q[0], q[1]};
     }
     Polynomial p = *this;
     p.trim();
@@ -148,7 +167,8 @@ std::vector<cplx> Polynomial::zRoots() const {
         return {};
     }
     if (asc.size() == 3) {
-        return quadraticZRoots(asc[2].real(), asc[1].real(), asc[0].real());
+        const std::array<cplx, 2> q = quadraticZRoots(asc[2].real(), asc[1].real(), asc[0].real());
+        return {q[0], q[1]};
     }
     auto r = complexPolyRootsX(asc);
     // Clean up conjugate symmetry: snap nearly-real roots of a real polynomial to the axis.

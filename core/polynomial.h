@@ -5,6 +5,7 @@
 /// Coefficient convention, used everywhere in Waterbed: ascending powers of z^-1,
 /// `p[0] + p[1] z^-1 + p[2] z^-2 + ...`.
 
+#include <array>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -130,6 +131,17 @@ public:
     /// Roots in the z-plane of p(z^-1) = 0, i.e. the zeros of z^d p(z^-1).
     /// Leading zero coefficients (factors z^-1) contribute no finite root and are skipped.
     std::vector<cplx> zRoots() const;
+    /// zRoots() of a polynomial of degree <= 2 without allocating (the sections of a design are
+    /// paired and checked by their roots, two per factor): the same values, `n` of them.
+    /// @pre size() <= 3
+    struct SmallRoots {
+        std::array<cplx, 2> z{};
+        std::size_t n = 0;
+        const cplx* begin() const { return z.data(); }
+        const cplx* end() const { return z.data() + n; }
+        bool empty() const { return n == 0; }
+    };
+    SmallRoots smallZRoots() const;
 
     friend Polynomial operator*(const Polynomial& a, const Polynomial& b);
     friend Polynomial operator+(const Polynomial& a, const Polynomial& b);

@@ -177,7 +177,7 @@ CoefficientRoots aberthZRoots(const Polynomial& pIn, const std::vector<cplx>& st
             continue;
         }
         out.conditionError = std::max(out.conditionError, cond[k]);
-        if (std::abs(z[k].imag()) <= 1e-13 * std::abs(z[k])) {
+        if (std::abs(z[k].imag()) <= 1e-13 * absFast(z[k])) {
             z[k] = z[k].real();
         }
     }

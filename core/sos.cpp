@@ -98,24 +98,28 @@ Sos Sos::fromFactors(std::vector<Polynomial> zq, std::vector<Polynomial> pq, dou
     // Poles closest to the unit circle first, each with the zero factor nearest to it (the
     // usual ordering that keeps intermediate gains moderate). Every factor's roots are computed
     // once (the sort and the pairing used to recompute them for every comparison).
+    // Every factor has degree <= 2: its roots without an allocation each (smallZRoots).
     struct Pole {
         Polynomial f;
-        std::vector<cplx> roots;
+        Polynomial::SmallRoots roots;
         double radius;
     };
     std::vector<Pole> poles;
     poles.reserve(pq.size());
     for (Polynomial& f : pq) {
-        std::vector<cplx> r = f.zRoots();
-        const double radius = maxAbs(r);
-        poles.push_back({std::move(f), std::move(r), radius});
+        const Polynomial::SmallRoots r = f.smallZRoots();
+        double radius = 0.0;
+        for (const cplx& z : r) {
+            radius = std::max(radius, std::abs(z));  // maxAbs, as before: the same order
+        }
+        poles.push_back({std::move(f), r, radius});
     }
     std::stable_sort(poles.begin(), poles.end(),
                      [](const Pole& a, const Pole& b) { return a.radius > b.radius; });
-    std::vector<std::vector<cplx>> zr;
+    std::vector<Polynomial::SmallRoots> zr;
     zr.reserve(zq.size());
     for (const Polynomial& f : zq) {
-        zr.push_back(f.zRoots());
+        zr.push_back(f.smallZRoots());
     }
     std::vector<Biquad> secs;
     std::vector<bool> zUsed(zq.size(), false);
@@ -275,8 +279,9 @@ Polynomial Sos::denominator() const {
 
 std::vector<cplx> Sos::zeros() const {
     std::vector<cplx> z;
+    z.reserve(2 * m_sections.size());
     for (const auto& s : m_sections) {
-        auto r = Polynomial{s.b0, s.b1, s.b2}.zRoots();
+        const auto r = Polynomial{s.b0, s.b1, s.b2}.smallZRoots();
         z.insert(z.end(), r.begin(), r.end());
     }
     return z;
@@ -284,8 +289,9 @@ std::vector<cplx> Sos::zeros() const {
 
 std::vector<cplx> Sos::poles() const {
     std::vector<cplx> p;
+    p.reserve(2 * m_sections.size());
     for (const auto& s : m_sections) {
-        auto r = Polynomial{s.a0, s.a1, s.a2}.zRoots();
+        const auto r = Polynomial{s.a0, s.a1, s.a2}.smallZRoots();
         p.insert(p.end(), r.begin(), r.end());
     }
     return p;

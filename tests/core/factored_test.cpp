@@ -7,6 +7,7 @@
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/design.h"
 #include "core/errors.h"
@@ -188,4 +189,46 @@ TEST(TransferFunction, BadInputNamesTheField) {
     expectField([] { TransferFunction::fromZpk({0.1, 0.2}, {0.5}, 1.0, "c"); }, "c.zeros");
     // A zero controller is allowed where asked for.
     EXPECT_EQ(TransferFunction::fromX({0.0}, {1.0}, "controller", true).evalW(0.3), cplx(0.0));
+}
+
+// evalX multiplies by the textbook product and recomputes with std::complex's where that gives
+// a NaN: its value is std::complex's in every case, also where the products overflow (C99's
+// recovery of infinities) and for infinite and NaN operands.
+TEST(FactoredPoly, EvaluationIsStdComplexsAlsoWhereProductsOverflow) {
+    auto reference = [](const FactoredPoly& p, cplx x) {
+        cplx v = p.gain;
+        for (const Polynomial& f : p.factors) {
+            const std::vector<double>& c = f.coeffs();
+            if (c.size() == 3) {
+                v *= c[0] + x * cplx(c[1] + c[2] * x.real(), c[2] * x.imag());
+            } else if (c.size() == 2) {
+                v *= cplx(c[0] + c[1] * x.real(), c[1] * x.imag());
+            } else {
+                v *= f.evalX(x);
+            }
+        }
+        return v;
+    };
+    auto same = [](double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; };
+    const double inf = std::numeric_limits<double>::infinity();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<FactoredPoly> polys;
+    for (double gain : {1.0, 1e300, -1e308, inf, nan}) {
+        FactoredPoly p;
+        p.gain = gain;
+        p.factors = {Polynomial{1e300, 1e300}, Polynomial{1.0, -1.9, 0.95},
+                     Polynomial{1e-300, 0.0, 1e308}, Polynomial{1.0, 2.0, 3.0, 4.0}};
+        polys.push_back(p);
+    }
+    int nonFinite = 0;
+    for (const FactoredPoly& p : polys) {
+        for (cplx x : {cplx(1.0, 0.0), cplx(0.6, -0.8), cplx(-1.0, 0.0), cplx(0.0, 1.0),
+                       cplx(1e-3, 2.0), cplx(inf, 0.0), cplx(nan, 1.0)}) {
+            const cplx got = p.evalX(x), want = reference(p, x);
+            EXPECT_TRUE(same(got.real(), want.real()) && same(got.imag(), want.imag()))
+                << "gain " << p.gain << " x " << x << ": " << got << " against " << want;
+            nonFinite += std::isfinite(want.real()) && std::isfinite(want.imag()) ? 0 : 1;
+        }
+    }
+    EXPECT_GT(nonFinite, 10);  // the overflow paths were taken
 }

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <iostream>
 #include <limits>
+#include <stdexcept>
+#include <vector>
 
 using namespace waterbed;
 
@@ -93,4 +95,27 @@ TEST(ArgFast, AgreesWithStdArgOnZerosAxesAndNonFiniteValues) {
     }
     EXPECT_TRUE(std::isnan(argFast(cplx(nan, 1.0))));
     EXPECT_TRUE(std::isnan(argFast(cplx(1.0, nan))));
+}
+
+// smallZRoots is zRoots without the allocation, for factors of degree <= 2: the same values in
+// the same order, and a refusal (not a silent truncation) above degree 2.
+TEST(Polynomial, SmallZRootsAreZRootsForFactorsUpToDegreeTwo) {
+    const std::vector<Polynomial> factors = {
+        Polynomial{1.0, -1.8, 0.81},  // double real root
+        Polynomial{1.0, -1.2, 0.95},  // conjugate pair
+        Polynomial{2.0, 0.5, -3.0},   // two real roots, non-monic
+        Polynomial{1.0, -0.5},        // degree 1
+        Polynomial{0.0, 1.0, -0.25},  // a leading z^-1 factor
+        Polynomial{1.0, 0.0, 0.0},    // trailing zeros: no finite root beyond the constant
+        Polynomial{3.0},              // constant
+    };
+    for (const Polynomial& f : factors) {
+        const std::vector<cplx> want = f.zRoots();
+        const Polynomial::SmallRoots got = f.smallZRoots();
+        ASSERT_EQ(got.n, want.size());
+        for (std::size_t i = 0; i < want.size(); ++i) {
+            EXPECT_EQ(got.z[i], want[i]);
+        }
+    }
+    EXPECT_THROW((Polynomial{1.0, 0.1, 0.2, 0.3}.smallZRoots()), std::invalid_argument);
 }
