@@ -632,7 +632,8 @@ cplx QDesign::shiftedBandProduct(double r, const UnitCircleAngles& a) const {
     const double c = (1.0 - r) * (1.0 - r) * cosW, fourR = 4.0 * r;
     const double d = (1.0 - r) * (1.0 + r) * sinW;  // 1 - r^2 without cancellation near r = 1
     // Two running products (even and odd bands), multiplied at the end: the loop is a chain of
-    // dependent products, and two chains run in parallel.
+    // dependent products, and two chains run in parallel (responsesOnly/10 396-400 us against
+    // 400-404 us with one).
     const std::size_t n = m_w.size();
     if (d == 0.0) {
         double p0 = 1.0, p1 = 1.0;
@@ -675,7 +676,8 @@ void QDesign::qAndOneMinusZmQ(const UnitCircleAngles& a, cplx& q, cplx& om) cons
     om = evalOneMinus([this, &a](double r) { return shiftedBandProduct(r, a); }, a.x, &pa);
     // Where |Q| is not small against |1 - z^-m Q|, Q = (1 - (1 - z^-m Q)) z^m, |z^m| = 1, from
     // the structural value at the cost of one subtraction: its absolute error, a few eps times
-    // max(1, |1 - z^-m Q|), is at most ~1e-13 relative to Q when |Q| >= 0.01 max(1, |om|). Below
+    // max(1, |1 - z^-m Q|), is at most ~1e-13 relative to Q when |Q| >= 0.01 max(1, |om|) (4e-14 to
+    // 8e-14 against the oracle: Precision.QAndOneMinusTogetherMatchTheOracleAtTenBands). Below
     // that the subtraction would cancel, and Q comes from its numerator sections over A_alpha^p.
     constexpr double kDirectNorm = 1e-4;  // (0.01)^2, on squared magnitudes
     const cplx zmq = 1.0 - om;

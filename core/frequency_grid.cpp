@@ -63,8 +63,8 @@ std::vector<double> bandRefinedGrid(const std::vector<double>& bandsRad, double 
         // in (a sort of the whole grid was a third of building it).
         const double h = std::max(1.0 - alpha, 1e-12);
         std::array<double, 25> offsets;
-        for (int k = -16; k <= 8; ++k) {
-            offsets[static_cast<std::size_t>(k + 16)] = h * std::pow(10.0, k / 4.0);
+        for (std::size_t i = 0; i < offsets.size(); ++i) {  // h 10^(k/4), k = -16..8
+            offsets[i] = h * std::pow(10.0, (static_cast<int>(i) - 16) / 4.0);
         }
         const auto logSpaced = static_cast<std::ptrdiff_t>(w.size());
         for (double wi : bandsRad) {

@@ -79,10 +79,10 @@ inline double argFast(cplx v) {
     if (!(hi > 1e-30 && hi < 1e30)) {  // also NaN and infinity; keeps lo and hi floats below
         return std::arg(v);
     }
-    // k needs t only to well within 1/32: a single-precision quotient (faster than a double one)
-    // leaves |u| <= 1/32 + 1e-7.
+    // k = round(16 t), as (floor(32 t) + 1) / 2; it needs t only to well within 1/32, so a
+    // single-precision quotient (faster than a double one) does, leaving |u| <= 1/32 + 1e-7.
     const int k =
-        static_cast<int>(16.0f * (static_cast<float>(lo) / static_cast<float>(hi)) + 0.5f);
+        (static_cast<int>(32.0f * (static_cast<float>(lo) / static_cast<float>(hi))) + 1) >> 1;
     const double c = k * 0.0625;
     const double u = (lo - c * hi) / (hi + c * lo);
     const double u2 = u * u;
