@@ -20,7 +20,10 @@ namespace waterbed::io {
 namespace {
 
 std::string join(const std::string& path, const QString& key) {
-    return path.empty() ? key.toStdString() : path + "." + key.toStdString();
+    // An empty key (legal JSON: {"": 1}) is named "" so that the error still names a field (the
+    // project fuzzer found `: unknown key` with an empty field).
+    const std::string k = key.isEmpty() ? std::string("\"\"") : key.toStdString();
+    return path.empty() ? k : path + "." + k;
 }
 
 std::string indexed(const std::string& path, qsizetype i) {

@@ -107,6 +107,9 @@ TEST(ProjectIo, ImplementationSectionRoundTripsAndIsValidatedByName) {
     expectRefused(setImpl("marginDb", -1), "implementation.marginDb", {"(0, 100]"});
     expectRefused(setImpl("depthCapDb", 1000), "implementation.depthCapDb");
     expectRefused(setImpl("bits", 16), "implementation.bits", {"unknown key"});
+    // An empty key is still named (the project fuzzer found it refused with an empty field).
+    expectRefused(setImpl("", 16), "implementation.\"\"", {"unknown key"});
+    expectRefused([](QJsonObject& o) { o[""] = QJsonArray{}; }, "\"\"", {"unknown key"});
     expectRefused(
         [](QJsonObject& o) {
             o["implementation"] = QJsonObject{{"arithmetic", "int"}};
